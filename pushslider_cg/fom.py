@@ -1,0 +1,133 @@
+"""Family-of-Modes MPC (Hogan & Rodriguez 2016, Sec. "Family of Modes").
+
+One QP per mode schedule in the family, all sharing one linearisation per tick;
+the feasible family of lowest cost wins and u = u*_0 + u_bar_0 is applied.  When
+every family fails the controller falls back to a safe input and says so.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import native
+from .families import paper_families
+from .model import MODES, NU, NX
+from .params import MPCSettings, SliderParams
+from .qp import HorizonData, QPTemplate, unpack
+from .solvers import QPResult, make_solver
+
+
+@dataclass
+class ControlResult:
+    u: np.ndarray  # applied input [v_n, v_t]
+    family: str | None  # winning family, None on fallback
+    costs: dict  # family -> cost (nan when it failed)
+    statuses: dict  # family -> solver status string
+    solve_times_s: dict  # family -> backend solve time
+    iterations: dict
+    fallback: str | None = None  # why and what, when no family was usable
+    x_bar: np.ndarray | None = None  # winning plan, (4, N) for n = 1..N
+    u_bar: np.ndarray | None = None  # (2, N)
+    u_plan: np.ndarray | None = None  # absolute inputs of the plan, (2, N)
+    failed: list = field(default_factory=list)
+
+
+def check_state(name: str, x) -> np.ndarray:
+    arr = np.asarray(x, dtype=float).reshape(-1)
+    if arr.shape != (NX,):
+        raise ValueError(f"{name} must have {NX} entries [x, y, theta, p_y], got shape {np.shape(x)}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
+    return arr
+
+
+class FOMController:
+    def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
+                 families: dict | None = None, solver_factory=None,
+                 model: native.NativeModel | None = None):
+        self.slider = slider or SliderParams()
+        self.settings = settings or MPCSettings()
+        N = self.settings.N
+        self.families = dict(families or paper_families(N))
+        if not self.families:
+            raise ValueError("families must name at least one mode schedule")
+        self.data = HorizonData(self.slider, self.settings, model)
+        self.templates = {k: QPTemplate(s, self.settings, self.data) for k, s in self.families.items()}
+        factory = solver_factory or self._default_solver
+        self.solvers = {k: factory() for k in self.families}
+        self._set_up: set = set()
+        self._last_plan: np.ndarray | None = None  # absolute inputs of the last plan, (2, N)
+        self._plan_step = 0
+        self.fallbacks = 0
+        self.family_failures = {k: 0 for k in self.families}
+
+    def _default_solver(self):
+        s = self.settings
+        if s.solver == "osqp":
+            return make_solver("osqp", eps=s.osqp_eps)
+        return make_solver(s.solver)
+
+    # ------------------------------------------------------------------
+    def prepare(self, x0, Xs, Us) -> None:
+        """Fill every family's QP numbers for this tick (linearisation + gathers)."""
+        self.data.fill(x0, Xs, Us)
+        for t in self.templates.values():
+            t.update(self.data)
+
+    def solve_family(self, name: str) -> QPResult:
+        t, solver = self.templates[name], self.solvers[name]
+        if name not in self._set_up:
+            solver.setup(t.P, t.q, t.A(), t.l, t.u)  # once: the pattern never changes
+            self._set_up.add(name)
+        else:
+            solver.update(t.Ax, t.l, t.u)
+        return solver.solve()
+
+    def control(self, x0, Xs, Us) -> ControlResult:
+        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
+        N = self.settings.N
+        x0 = check_state("x0 (measured state)", x0)
+        Xs, Us = np.asarray(Xs, float), np.asarray(Us, float)
+        if Xs.shape != (NX, N + 1) or Us.shape != (NU, N):
+            raise ValueError(f"nominal must be Xs (4, {N + 1}) and Us (2, {N}); got {Xs.shape}, {Us.shape}")
+        if not (np.all(np.isfinite(Xs)) and np.all(np.isfinite(Us))):
+            raise ValueError("nominal trajectory contains non-finite values")
+        self.prepare(x0, Xs, Us)
+        results = {k: self.solve_family(k) for k in self.families}
+        ok = {k: r for k, r in results.items() if r.ok}
+        for k in results:
+            if k not in ok:
+                self.family_failures[k] += 1
+        common = dict(costs={k: r.cost for k, r in results.items()},
+                      statuses={k: r.status for k, r in results.items()},
+                      solve_times_s={k: r.solve_time_s for k, r in results.items()},
+                      iterations={k: r.iterations for k, r in results.items()},
+                      failed=[k for k in results if k not in ok])
+        if not ok:
+            return self._fallback(common)
+        best = min(ok, key=lambda k: ok[k].cost)
+        x_bar, u_bar = unpack(ok[best].z, N)
+        # The solver meets the input bounds to its tolerance; the actuator gets them exactly
+        # (e.g. v_n = -1e-12 would otherwise read as separation).
+        u_plan = np.clip(Us + u_bar, self.settings.u_lower[:, None], self.settings.u_upper[:, None])
+        self._last_plan, self._plan_step = u_plan, 0
+        return ControlResult(u=u_plan[:, 0].copy(), family=best, x_bar=x_bar, u_bar=u_bar,
+                             u_plan=u_plan, **common)
+
+    def _fallback(self, common) -> ControlResult:
+        """No family solved: the previous plan's next input if it is within bounds, else
+        the slowest allowed push straight on (v_n = v_n_min, v_t = 0)."""
+        self.fallbacks += 1
+        s = self.settings
+        lo, hi = s.u_lower, s.u_upper
+        self._plan_step += 1
+        if self._last_plan is not None and self._plan_step < self._last_plan.shape[1]:
+            u = self._last_plan[:, self._plan_step]
+            if np.all(u >= lo - 1e-12) and np.all(u <= hi + 1e-12):
+                return ControlResult(u=u.copy(), family=None, fallback="previous plan", **common)
+        return ControlResult(u=np.array([s.v_n_min, 0.0]), family=None, fallback="v_n_min straight", **common)
+
+
+__all__ = ["FOMController", "ControlResult", "paper_families", "MODES"]
