@@ -25,8 +25,8 @@ def main(argv=None) -> int:
         bad = codegen.stale(args.out, files)
         if bad:
             print(f"{args.out} is stale (run `python build_codegen.py`):", file=sys.stderr)
-            for name in bad:
-                print(f"  {args.out / name.split(' ')[0]}: {name.split(' ', 1)[1]}", file=sys.stderr)
+            for name, why in bad:
+                print(f"  {args.out / name}: {why}", file=sys.stderr)
             return 1
         print(f"{args.out}: up to date (model sha256 {manifest['model_sha256'][:16]})")
         return 0

@@ -194,13 +194,14 @@ def write(out_dir: Path, files: list[GeneratedFile]) -> list[str]:
     return written
 
 
-def stale(out_dir: Path, files: list[GeneratedFile]) -> list[str]:
-    """Names of files in out_dir that differ from what the current model produces."""
+def stale(out_dir: Path, files: list[GeneratedFile]) -> list[tuple[str, str]]:
+    """(file name, "missing" | "differs") for each file of out_dir that is not what the
+    current model produces."""
     bad = []
     for f in files:
         path = out_dir / f.name
         if not path.exists():
-            bad.append(f"{f.name} (missing)")
+            bad.append((f.name, "missing"))
         elif path.read_text() != f.text:
-            bad.append(f"{f.name} (differs)")
+            bad.append((f.name, "differs from what the current model generates"))
     return bad

@@ -1,9 +1,84 @@
 """Families of mode schedules (lists of N contact modes, one per horizon step)."""
 from __future__ import annotations
 
+import re
+
 
 def paper_families(N: int) -> dict[str, tuple]:
     """The paper's three: M1 slide up at n = 0 then stick; M2 slide down at n = 0 then
     stick; M3 stick throughout."""
     stick = ("stick",) * (N - 1)
     return {"M1": ("slide_up",) + stick, "M2": ("slide_down",) + stick, "M3": ("stick",) + stick}
+
+
+_SHORT = {"stick": "stick", "slide_up": "up", "slide_down": "down"}
+_LONG = {v: k for k, v in _SHORT.items()}
+_MODE_NAMES = ("stick", "slide_up", "slide_down")
+
+
+def schedule_label(schedule) -> str:
+    """Run-length label of a schedule, e.g. ("slide_up", "stick", "stick") -> "up1-stick2".
+
+    Accepts mode names or indices (0 stick, 1 slide up, 2 slide down)."""
+    names = [_MODE_NAMES[m] if not isinstance(m, str) else m for m in schedule]
+    out, i = [], 0
+    while i < len(names):
+        j = i
+        while j < len(names) and names[j] == names[i]:
+            j += 1
+        out.append(f"{_SHORT[names[i]]}{j - i}")
+        i = j
+    return "-".join(out)
+
+
+def parse_label(label: str) -> tuple:
+    """Inverse of schedule_label: "up1-stick9" -> ("slide_up", "stick", ..., "stick")."""
+    out = []
+    for part in label.split("-"):
+        m = re.fullmatch(r"(stick|up|down)(\d+)", part)
+        if not m:
+            raise ValueError(f"bad schedule label part {part!r} in {label!r} (expected e.g. up1-stick9)")
+        out += [_LONG[m.group(1)]] * int(m.group(2))
+    return tuple(out)
+
+
+def k_step_families(N: int, kmax: int = 5) -> dict[str, tuple]:
+    """Slide up (or down) for the first k steps, then stick, for k = 1..kmax; plus stick
+    throughout.  k = 1 and "stick" are the paper's three families."""
+    if N < 1 or kmax < 1:
+        raise ValueError(f"k_step_families needs N >= 1 and kmax >= 1, got N = {N}, kmax = {kmax}")
+    fam = {}
+    for k in range(1, min(kmax, N) + 1):
+        fam[f"up{k}"] = ("slide_up",) * k + ("stick",) * (N - k)
+        fam[f"down{k}"] = ("slide_down",) * k + ("stick",) * (N - k)
+    fam["stick"] = ("stick",) * N
+    return fam
+
+
+def two_phase_families(N: int, kmax: int = 5) -> dict[str, tuple]:
+    """k_step_families plus the paper's intuition of a correction and a counter-correction:
+    slide one way for a steps, the other way for b steps (a + b <= kmax), then stick."""
+    fam = k_step_families(N, kmax)
+    for first, second in (("slide_up", "slide_down"), ("slide_down", "slide_up")):
+        for a in range(1, kmax):
+            for b in range(1, kmax - a + 1):
+                if a + b <= N:
+                    s = (first,) * a + (second,) * b + ("stick",) * (N - a - b)
+                    fam[schedule_label(s)] = s
+    return fam
+
+
+FAMILY_SETS = ("paper", "k<K> (e.g. k5: slide up/down for the first 1..K steps, then stick)",
+               "ud<K> (k<K> plus slide one way then the other, a + b <= K steps)")
+
+
+def family_set(name: str, N: int) -> dict[str, tuple]:
+    """A built-in family set by name: "paper" (M1, M2, M3), "k<K>" (k_step_families with
+    kmax = K, e.g. "k5"), "ud<K>" (two_phase_families with kmax = K)."""
+    if name == "paper":
+        return paper_families(N)
+    m = re.fullmatch(r"(k|ud)(\d+)", name)
+    if m and int(m.group(2)) >= 1:
+        k = int(m.group(2))
+        return k_step_families(N, k) if m.group(1) == "k" else two_phase_families(N, k)
+    raise ValueError(f"unknown family set {name!r}; known: {list(FAMILY_SETS)}")

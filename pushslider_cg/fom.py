@@ -50,6 +50,9 @@ class FOMController:
         self.slider = slider or SliderParams()
         self.settings = settings or MPCSettings()
         N = self.settings.N
+        if self.settings.p_y_max > 0.5 * self.slider.b:
+            raise ValueError(f"mpc.p_y_max ({self.settings.p_y_max} m) lies beyond the face: it must be "
+                             f"<= b/2 = {0.5 * self.slider.b} m")
         self.families = dict(families or paper_families(N))
         if not self.families:
             raise ValueError("families must name at least one mode schedule")

@@ -54,10 +54,11 @@ def _stamp_path(lib: Path) -> Path:
 
 
 def find_compiler() -> str:
-    cc = os.environ.get("CC") or shutil.which("gcc") or shutil.which("cc") or shutil.which("clang")
+    env_cc = os.environ.get("CC")
+    cc = shutil.which(env_cc) if env_cc else (shutil.which("gcc") or shutil.which("cc") or shutil.which("clang"))
     if not cc:
         raise NativeBuildError(
-            "no C compiler found (tried $CC, gcc, cc, clang): install gcc to build the "
+            f"no C compiler found (tried {'$CC=' + env_cc if env_cc else 'gcc, cc, clang'}): install gcc to build the "
             f"model library from {generated_dir()}")
     return cc
 

@@ -1,0 +1,486 @@
+"""Figures of one closed-loop run: path, tracking errors, chosen families, timing.
+
+``make_plots`` writes four PNGs with matplotlib's Agg canvas.  It builds each
+figure as a ``matplotlib.figure.Figure`` and never touches ``pyplot``, so no
+global state leaks between calls and no display is needed.  matplotlib is an
+optional dependency (the ``plot`` extra) and is only imported here on use.
+"""
+from __future__ import annotations
+
+import math
+import pathlib
+
+import numpy as np
+
+from .params import SliderParams
+from .simulate import RunLog
+
+__all__ = ["make_plots"]
+
+DPI = 110
+SNAPSHOT_EVERY_S = 0.5  # nominal spacing of the drawn slider outlines
+MAX_SNAPSHOTS = 18  # long runs get a wider spacing so outlines stay readable
+PLANT_MODES = ("stick", "slide_up", "slide_down", "separate")
+SETTLE_Y_MM, SETTLE_THETA_DEG = 2.0, 2.0  # the settle band of ``simulate.summarize``
+PUSHER_COLOR = "tab:red"
+EVENT_COLOR = "tab:purple"
+
+
+# ----------------------------------------------------------------------------
+# public entry point
+# ----------------------------------------------------------------------------
+def make_plots(log: RunLog, summary: dict, scenario, slider: SliderParams,
+               out_dir: pathlib.Path) -> list[pathlib.Path]:
+    """Write path.png, errors.png, families.png and timing.png into out_dir; return their paths."""
+    out_dir = pathlib.Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    run = _Run.from_log(log, summary)
+    figures = {
+        "path.png": _path_figure(run, summary, scenario, slider),
+        "errors.png": _errors_figure(run, summary, scenario, slider),
+        "families.png": _families_figure(run, log, summary),
+        "timing.png": _timing_figure(run, log, summary),
+    }
+    written = []
+    for name, fig in figures.items():
+        path = out_dir / name
+        fig.savefig(path, dpi=DPI)
+        written.append(path)
+    return written
+
+
+# ----------------------------------------------------------------------------
+# data helpers
+# ----------------------------------------------------------------------------
+class _Run:
+    """Time and state arrays of a run, with the final state appended."""
+
+    def __init__(self, t, x, u, tick_t, h):
+        self.t, self.x, self.u, self.tick_t, self.h = t, x, u, tick_t, h
+
+    @classmethod
+    def from_log(cls, log: RunLog, summary: dict) -> "_Run":
+        h = float(summary.get("h_s", 0.03))
+        tick_t = np.array([k.t for k in log.ticks], float)
+        xs = [k.x for k in log.ticks]
+        ts = list(tick_t)
+        if log.final_state is not None:
+            xs.append(np.asarray(log.final_state, float))
+            ts.append(float(log.final_t))
+        x = np.array(xs, float).reshape(-1, 4)
+        u = np.array([k.u for k in log.ticks], float).reshape(-1, 2)
+        return cls(np.array(ts, float), x, u, tick_t, h)
+
+
+def _title(summary: dict, what: str) -> str:
+    return (f"{what} — scenario '{summary.get('scenario', '?')}', "
+            f"mode {summary.get('mode', '?')}, solver {summary.get('solver', '?')}")
+
+
+def _new_figure(figsize, nrows=1, sharex=True, height_ratios=None):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=figsize, layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(nrows, 1, sharex=sharex, squeeze=False,
+                        gridspec_kw={"height_ratios": height_ratios} if height_ratios else None)[:, 0]
+    return fig, axes
+
+
+def _body_to_world(pose, pts):
+    """Map body-frame points (n, 2) to the world for pose (x, y, theta)."""
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    R = np.array([[c, -s], [s, c]])
+    return np.asarray(pts, float) @ R.T + np.asarray(pose[:2], float)
+
+
+def _snapshot_indices(run: "_Run", a: float) -> np.ndarray:
+    """Indices of the states drawn as outlines, first and last included.
+
+    Nominally every 0.5 s; less often when the slider would travel less than about
+    half its length between outlines (they would just pile up), and at most
+    MAX_SNAPSHOTS of them.
+    """
+    t, h = run.t, run.h
+    if t.size == 0:
+        return np.array([], int)
+    span = float(t[-1] - t[0])
+    travel = float(np.sum(np.hypot(*np.diff(run.x[:, :2], axis=0).T))) if t.size > 1 else 0.0
+    every = SNAPSHOT_EVERY_S
+    if travel > 0 and span > 0:
+        every = max(every, round(0.5 * a / (travel / span) / SNAPSHOT_EVERY_S) * SNAPSHOT_EVERY_S)
+    if span / every > MAX_SNAPSHOTS:
+        every = math.ceil(span / MAX_SNAPSHOTS / SNAPSHOT_EVERY_S) * SNAPSHOT_EVERY_S
+    stride = max(1, int(round(every / h)))
+    idx = list(range(0, t.size, stride))
+    if t.size - 1 - idx[-1] < stride / 3 and len(idx) > 1:
+        idx[-1] = t.size - 1  # avoid two outlines almost on top of each other
+    elif idx[-1] != t.size - 1:
+        idx.append(t.size - 1)
+    return np.array(idx, int)
+
+
+def _current_target_index(t: np.ndarray, reached_at, n_targets: int) -> np.ndarray:
+    """Target being pushed towards at each time (the scenario switches at the start of a tick)."""
+    reached = np.asarray(reached_at, float)
+    idx = np.searchsorted(reached, t + 1e-9, side="right")
+    return np.minimum(idx, n_targets - 1)
+
+
+def _events(summary: dict) -> list[tuple[float, str]]:
+    """(time, short label) of the scripted events: perturbation or target switches."""
+    if summary.get("scenario") == "line":
+        tp = summary.get("perturbed_at_s")
+        return [] if tp is None else [(float(tp), "perturbation")]
+    return [(float(t), f"target {i + 1}") for i, t in enumerate(summary.get("targets_reached_at_s") or [])]
+
+
+def _mark_events(ax, events, t_end: float, label_axis=False):
+    """Dashed vertical lines at the events; labelled just above the axes when asked
+    (labels of close events are stacked in two rows so they do not overlap)."""
+    last_frac, row = -1.0, 0
+    for te, text in events:
+        ax.axvline(te, color=EVENT_COLOR, ls="--", lw=1.0, alpha=0.8, zorder=1)
+        if not label_axis:
+            continue
+        frac = te / t_end if t_end > 0 else 0.0
+        row = 1 - row if frac - last_frac < 0.25 else 0
+        last_frac = frac
+        right = frac > 0.8
+        ax.annotate(f"{text} ({te:.2f} s)", (te, 1.0), xycoords=("data", "axes fraction"),
+                    xytext=(-3 if right else 3, 2 + 11 * row), textcoords="offset points",
+                    ha="right" if right else "left", va="bottom", fontsize=8, color=EVENT_COLOR)
+
+
+def _legend_right(ax, **kw):
+    """Legend outside the axes on the right, so it never hides data."""
+    if not ax.get_legend_handles_labels()[0] and "handles" not in kw:
+        return
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.9, **kw)
+
+
+def _t_end(run: "_Run") -> float:
+    return float(run.t[-1]) if run.t.size else 0.0
+
+
+def _time_axis(ax, run: "_Run"):
+    ax.set_xlabel("time t [s]")
+    if _t_end(run) > 0:
+        ax.set_xlim(0.0, _t_end(run))
+
+
+# ----------------------------------------------------------------------------
+# 1. path in the plane
+# ----------------------------------------------------------------------------
+def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
+    from matplotlib import colormaps, colors
+    from matplotlib.cm import ScalarMappable
+    from matplotlib.lines import Line2D
+
+    fig, (ax,) = _new_figure((9.5, 6.0))
+    cmap = colors.ListedColormap(colormaps["Blues"](np.linspace(0.3, 1.0, 256)))
+    norm = colors.Normalize(vmin=0.0, vmax=max(float(run.t[-1]) if run.t.size else 1.0, 1e-9))
+    k_pert = _perturbation_index(run, summary)
+
+    if summary.get("scenario") == "line":
+        handles = _draw_line_reference(ax, run)
+    else:
+        handles = _draw_targets(ax, summary, scenario)
+    handles += _draw_centre_path(ax, run, scenario, k_pert)
+    _draw_snapshots(ax, run, slider, cmap, norm)
+    handles += [
+        Line2D([], [], color=cmap(0.8), lw=1.2, label=f"slider outline {slider.a * 1e3:.0f} × {slider.b * 1e3:.0f} mm\n"
+                                                       "(pushed face bold, + = centre)"),
+        Line2D([], [], ls="none", marker="o", mfc=PUSHER_COLOR, mec="black", ms=6, label="pusher contact"),
+    ]
+    if k_pert is not None:
+        handles += _draw_perturbation(ax, run, scenario, slider, k_pert)
+
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.9)
+    cb = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=ax, location="bottom", shrink=0.5,
+                      aspect=40, pad=0.02)
+    cb.set_label("time of outline [s] (lighter = earlier)")
+    ax.set_title(_title(summary, "Slider path") + "\n" + _outcome(summary), fontsize=10)
+    return fig
+
+
+def _outcome(summary) -> str:
+    reason = summary.get("stop_reason", "")
+    if reason == "duration":
+        reason = f"ran the full {summary.get('time_s', 0.0):.1f} s"
+    return f"{reason} — {'success' if summary.get('success') else 'NOT successful'}"
+
+
+def _perturbation_index(run: _Run, summary) -> int | None:
+    """Index of the first state after the scripted jump of ``line``, if there was one."""
+    tp = summary.get("perturbed_at_s") if summary.get("scenario") == "line" else None
+    if tp is None or run.t.size == 0:
+        return None
+    k = int(np.argmin(np.abs(run.t - tp)))
+    return k if k > 0 else None
+
+
+def _pre_perturbation_state(run: _Run, k: int, scenario) -> np.ndarray:
+    """The state just before the scripted jump at index k (the jump is not logged)."""
+    delta = getattr(scenario, "delta", None)
+    if callable(delta):
+        return run.x[k] - np.asarray(delta(), float)
+    return run.x[k - 1]
+
+
+def _draw_centre_path(ax, run: _Run, scenario, k_pert):
+    """The centre trajectory, broken at the scripted perturbation jump."""
+    from matplotlib.lines import Line2D
+
+    xy = run.x[:, :2]
+    style = dict(color="black", lw=1.3, zorder=4)
+    if k_pert is None:
+        ax.plot(xy[:, 0], xy[:, 1], **style)
+    else:
+        pre = _pre_perturbation_state(run, k_pert, scenario)
+        ax.plot(np.r_[xy[:k_pert, 0], pre[0]], np.r_[xy[:k_pert, 1], pre[1]], **style)
+        ax.plot(xy[k_pert:, 0], xy[k_pert:, 1], **style)
+    if len(xy):
+        ax.plot(*xy[0], marker="o", ms=7, color="black", mfc="white", zorder=6)
+        ax.plot(*xy[-1], marker="s", ms=6, color="black", zorder=6)
+    return [Line2D([], [], color="black", lw=1.3, label="slider centre path"),
+            Line2D([], [], ls="none", marker="o", mfc="white", mec="black", ms=7, label="start"),
+            Line2D([], [], ls="none", marker="s", color="black", ms=6, label="end")]
+
+
+def _draw_line_reference(ax, run: _Run):
+    from matplotlib.lines import Line2D
+
+    xs = np.r_[0.0, run.x[:, 0]]
+    x0, x1 = float(xs.min()), float(xs.max())
+    ax.plot([x0, x1], [0.0, 0.0], color="tab:green", ls="--", lw=1.3, zorder=3)
+    return [Line2D([], [], color="tab:green", ls="--", lw=1.3, label="nominal line y = 0")]
+
+
+def _draw_perturbation(ax, run: _Run, scenario, slider: SliderParams, k: int):
+    """Outline just before (dashed) and just after (solid) the jump, and an arrow between."""
+    from matplotlib.lines import Line2D
+
+    pre, post = _pre_perturbation_state(run, k, scenario), run.x[k]
+    _draw_slider(ax, pre, slider, EVENT_COLOR, ls="--", zorder=5)
+    _draw_slider(ax, post, slider, EVENT_COLOR, zorder=5)
+    ax.annotate("", post[:2], pre[:2], arrowprops=dict(arrowstyle="->", color=EVENT_COLOR, lw=1.6), zorder=6)
+    ax.plot(*post[:2], marker="*", ms=12, color=EVENT_COLOR, mec="black", mew=0.5, zorder=7)
+    return [Line2D([], [], color=EVENT_COLOR, ls="--", lw=1.4, label="just before perturbation"),
+            Line2D([], [], color=EVENT_COLOR, ls="-", lw=1.4, marker="*", ms=10, mec="black", mew=0.5,
+                   label=f"just after perturbation\n(t = {run.t[k]:.2f} s)")]
+
+
+def _draw_targets(ax, summary, scenario):
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Circle
+
+    targets = summary.get("targets") or [list(t) for t in getattr(scenario, "targets", ())]
+    tol = float(getattr(scenario, "tolerance", 0.01))
+    n_reached = int(summary.get("targets_reached", 0))
+    for i, (tx, ty) in enumerate(targets):
+        color = "tab:green" if i < n_reached else "tab:orange"
+        ax.add_patch(Circle((tx, ty), tol, fc=color, ec=color, alpha=0.3, lw=0, zorder=1))
+        ax.add_patch(Circle((tx, ty), tol, fc="none", ec=color, lw=1.2, zorder=3))
+        ax.plot(tx, ty, marker="x", color=color, ms=7, mew=2, zorder=3)
+        ax.annotate(str(i + 1), (tx, ty), xytext=(9, 7), textcoords="offset points", fontsize=12,
+                    fontweight="bold", color=color, zorder=8)
+    handles = [Line2D([], [], ls="none", marker="o", ms=12, mfc=(0.17, 0.63, 0.17, 0.3), mec="tab:green",
+                      label=f"target reached, numbered\n(tolerance circle r = {tol * 1e3:.0f} mm)")]
+    if n_reached < len(targets):
+        handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc=(1.0, 0.5, 0.05, 0.3),
+                              mec="tab:orange", label="target not reached"))
+    return handles
+
+
+def _slider_geometry(slider: SliderParams):
+    """Body-frame outline (closed polygon) and pushed face (x = -a/2) of the slider."""
+    a, b = slider.a, slider.b
+    outline = np.array([[-a / 2, -b / 2], [a / 2, -b / 2], [a / 2, b / 2], [-a / 2, b / 2], [-a / 2, -b / 2]])
+    face = np.array([[-a / 2, -b / 2], [-a / 2, b / 2]])
+    return outline, face
+
+
+def _draw_snapshots(ax, run: _Run, slider: SliderParams, cmap, norm):
+    """Rotated a x b outlines at regular times, shaded by time."""
+    for i in _snapshot_indices(run, slider.a):
+        _draw_slider(ax, run.x[i], slider, cmap(norm(run.t[i])))
+
+
+def _draw_slider(ax, state, slider: SliderParams, color, ls="-", zorder=2):
+    """One outline (pushed face bold, centre '+') and the pusher dot at body (-a/2, p_y)."""
+    outline, face = _slider_geometry(slider)
+    w = _body_to_world(state, outline)
+    ax.plot(w[:, 0], w[:, 1], color=color, ls=ls, lw=1.1, zorder=zorder)
+    f = _body_to_world(state, face)
+    ax.plot(f[:, 0], f[:, 1], color=color, ls=ls, lw=2.8, zorder=zorder, solid_capstyle="butt")
+    ax.plot(*state[:2], marker="+", ms=8, mew=1.2, color=color, zorder=5)
+    contact = _body_to_world(state, [[-slider.a / 2, state[3]]])[0]
+    ax.plot(*contact, marker="o", ms=5, mfc=PUSHER_COLOR, mec="black", mew=0.6, zorder=7)
+
+
+# ----------------------------------------------------------------------------
+# 2. errors, contact and inputs over time
+# ----------------------------------------------------------------------------
+def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
+    fig, axes = _new_figure((9.0, 9.5), nrows=4)
+    events = _events(summary)
+    if summary.get("scenario") == "line":
+        _plot_line_errors(axes[0], axes[1], run, summary)
+    else:
+        _plot_target_errors(axes[0], axes[1], run, summary, scenario)
+    _plot_contact(axes[2], run, slider, summary.get("p_y_max_m"))
+    _plot_inputs(axes[3], run)
+    for i, ax in enumerate(axes):
+        _mark_events(ax, events, _t_end(run), label_axis=(i == 0))
+        ax.grid(True, alpha=0.3)
+    _time_axis(axes[-1], run)
+    fig.suptitle(_title(summary, "Tracking"), fontsize=11)
+    return fig
+
+
+def _plot_line_errors(ax_y, ax_th, run: _Run, summary):
+    t, x = run.t, run.x
+    tp, ts = summary.get("perturbed_at_s"), summary.get("settle_time_s")
+    ax_y.axhspan(-SETTLE_Y_MM, SETTLE_Y_MM, color="tab:green", alpha=0.15,
+                 label=f"settle band ±{SETTLE_Y_MM:g} mm")
+    ax_y.plot(t, x[:, 1] * 1e3, color="tab:blue", label="y (nominal 0)")
+    ax_y.set_ylabel("y error [mm]")
+    ax_th.axhspan(-SETTLE_THETA_DEG, SETTLE_THETA_DEG, color="tab:green", alpha=0.15,
+                  label=f"settle band ±{SETTLE_THETA_DEG:g}°")
+    ax_th.plot(t, np.degrees(x[:, 2]), color="tab:blue", label="θ (nominal 0)")
+    ax_th.set_ylabel("θ error [deg]")
+    for ax in (ax_y, ax_th):
+        if tp is not None and ts is not None:
+            ax.axvline(tp + ts, color="tab:green", lw=1.5, label=f"settled at +{ts:.2f} s")
+        ax.axhline(0.0, color="black", lw=0.6)
+        _legend_right(ax)
+    if tp is not None and ts is None:
+        ax_y.annotate("did not settle", (0.99, 0.05), xycoords="axes fraction", ha="right", fontsize=9,
+                      color="tab:red")
+
+
+def _plot_target_errors(ax_d, ax_th, run: _Run, summary, scenario):
+    targets = np.array(summary.get("targets") or getattr(scenario, "targets", ()), float).reshape(-1, 2)
+    tol = float(getattr(scenario, "tolerance", 0.01))
+    t, x = run.t, run.x
+    cur = _current_target_index(t, summary.get("targets_reached_at_s") or [], len(targets))
+    dist = np.hypot(x[:, 0] - targets[cur, 0], x[:, 1] - targets[cur, 1])
+    heading = np.arctan2(targets[cur, 1] - x[:, 1], targets[cur, 0] - x[:, 0])
+    heading = heading + 2 * np.pi * np.round((x[:, 2] - heading) / (2 * np.pi))
+    for j in np.unique(cur):  # one segment per target, so switches are not joined by a line
+        m = cur == j
+        ax_d.plot(t[m], dist[m], color=f"C{j % 10}", label=f"to target {j + 1}")
+        ax_th.plot(t[m], np.degrees(heading[m]), color="gray", ls="--", lw=1.0,
+                   label="heading to current target" if j == cur[0] else None)
+    ax_d.axhline(tol, color="tab:green", lw=1.0, ls=":", label=f"tolerance {tol * 1e3:.0f} mm")
+    ax_d.set_ylabel("distance to\ncurrent target [m]")
+    ax_d.set_ylim(bottom=0.0)
+    _legend_right(ax_d)
+    ax_th.plot(t, np.degrees(x[:, 2]), color="tab:blue", label="θ")
+    ax_th.set_ylabel("θ [deg]")
+    _legend_right(ax_th)
+
+
+def _plot_contact(ax, run: _Run, slider: SliderParams, p_y_max=None):
+    ax.plot(run.t, run.x[:, 3] * 1e3, color="tab:blue", label="p_y")
+    half = slider.b / 2 * 1e3
+    for s in (-1, 1):
+        ax.axhline(s * half, color="tab:red", ls=":", lw=1.0,
+                   label=f"face edges ±b/2 = ±{half:.0f} mm" if s > 0 else None)
+        if p_y_max is not None:
+            ax.axhline(s * p_y_max * 1e3, color="tab:gray", ls="-.", lw=1.0,
+                       label=f"MPC bound ±{p_y_max * 1e3:.1f} mm" if s > 0 else None)
+    ax.axhline(0.0, color="black", lw=0.6)
+    ax.set_ylabel("contact p_y [mm]")
+    _legend_right(ax)
+
+
+def _plot_inputs(ax, run: _Run):
+    tt = run.tick_t
+    if tt.size:  # zero-order hold: u is held over [t, t + h)
+        tt = np.r_[tt, tt[-1] + run.h]
+        u = np.vstack([run.u, run.u[-1:]])
+        ax.step(tt, u[:, 0], where="post", color="tab:blue", label="v_n (normal)")
+        ax.step(tt, u[:, 1], where="post", color="tab:orange", label="v_t (tangential)")
+    ax.axhline(0.0, color="black", lw=0.6)
+    ax.set_ylabel("pusher input [m/s]")
+    _legend_right(ax)
+
+
+# ----------------------------------------------------------------------------
+# 3. chosen family and plant mode
+# ----------------------------------------------------------------------------
+def _families_figure(run: _Run, log: RunLog, summary):
+    fig, (ax_f, ax_m) = _new_figure((9.0, 5.5), nrows=2)
+    fams = [k.family for k in log.ticks]
+    fam_names = sorted({f for f in fams if f != "fallback"}) + ["fallback"]
+    _categorical(ax_f, run.tick_t, fams, fam_names, "chosen family")
+    modes = [k.plant_mode for k in log.ticks]
+    mode_names = list(PLANT_MODES) + sorted(set(modes) - set(PLANT_MODES))
+    _categorical(ax_m, run.tick_t, modes, mode_names, "plant contact mode")
+    events = _events(summary)
+    for i, ax in enumerate((ax_f, ax_m)):
+        _mark_events(ax, events, _t_end(run), label_axis=(i == 0))
+    _time_axis(ax_m, run)
+    fig.suptitle(_title(summary, "Family of Modes"), fontsize=11)
+    return fig
+
+
+def _categorical(ax, t, values, names, ylabel):
+    """Step line + coloured dots of a categorical per-tick signal; tick labels carry counts."""
+    index = {n: i for i, n in enumerate(names)}
+    y = np.array([index[v] for v in values], float)
+    if y.size:
+        ax.step(t, y, where="post", color="lightgray", lw=0.8, zorder=1)
+        for n, i in index.items():
+            m = y == i
+            if m.any():
+                ax.scatter(t[m], y[m], s=10, color=f"C{i}", zorder=2)
+    counts = {n: sum(1 for v in values if v == n) for n in names}
+    ax.set_yticks(range(len(names)), [f"{n} ({counts[n]})" for n in names])
+    ax.set_ylim(-0.5, len(names) - 0.5)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, axis="x", alpha=0.3)
+
+
+# ----------------------------------------------------------------------------
+# 4. controller time per tick
+# ----------------------------------------------------------------------------
+def _timing_figure(run: _Run, log: RunLog, summary):
+    fig, (ax,) = _new_figure((9.0, 4.5))
+    ms = np.array([k.tick_s for k in log.ticks], float) * 1e3
+    h_ms = run.h * 1e3
+    if ms.size:
+        ax.plot(run.tick_t, ms, ls="none", marker=".", ms=4, color="tab:blue", label="controller time\nper tick")
+        med, p95 = float(np.median(ms)), float(np.percentile(ms, 95))
+        ax.axhline(med, color="tab:green", lw=1.2, label=f"median {med:.2f} ms")
+        ax.axhline(p95, color="tab:orange", lw=1.2, ls="--", label=f"p95 {p95:.2f} ms")
+        over = int(np.sum(ms > h_ms))
+    else:
+        over = 0
+    ax.axhline(h_ms, color="tab:red", lw=1.5, ls=":", label=f"control period h = {h_ms:.0f} ms")
+    _log_ms_axis(ax)
+    _mark_events(ax, _events(summary), _t_end(run), label_axis=True)
+    _time_axis(ax, run)
+    ax.set_ylabel("controller time [ms] (log)")
+    ax.grid(True, which="both", alpha=0.3)
+    _legend_right(ax)
+    fig.suptitle(_title(summary, "Controller timing")
+                 + f"\ncontrol period h = {h_ms:.0f} ms; {over} of {ms.size} ticks took longer than h", fontsize=10)
+    return fig
+
+
+def _log_ms_axis(ax):
+    """Log y axis with plain-number ticks at 1-2-5 steps."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    ax.set_yscale("log")
+    ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(NullFormatter())
