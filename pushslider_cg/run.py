@@ -147,6 +147,7 @@ def _run(cfg, args) -> int:
     progress.close()
     summary = summarize(log, scenario, cfg.mode, settings.solver)
     summary["h_s"] = settings.h
+    summary["p_y_max_m"] = settings.p_y_max
     if hasattr(controller, "miqp_fallbacks"):
         summary["miqp_fallbacks"] = controller.miqp_fallbacks
     summary["config"] = cfg.resolved()

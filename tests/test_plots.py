@@ -55,7 +55,8 @@ def _not_blank(path):
     rgb = img[..., :3]
     assert float(rgb.var()) > 1e-3, f"{path.name} looks blank"
     # more than a few colours: lines, patches and text were drawn
-    assert len(np.unique((rgb.reshape(-1, 3) * 255).astype(np.uint8), axis=0)) > 50
+    q = (rgb[::2, ::2].reshape(-1, 3) * 255).astype(np.uint32)
+    assert np.unique((q[:, 0] << 16) | (q[:, 1] << 8) | q[:, 2]).size > 50
 
 
 def test_line_plots(line_run, tmp_path):
