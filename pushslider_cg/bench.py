@@ -1,0 +1,300 @@
+"""``python -m pushslider_cg.bench``: solve time per control tick, part by part.
+
+Replays the measured states and nominals of closed-loop runs of the paper's
+scenarios and times, separately and together, the generated linearisation, the
+QP data update, each family's solve and the whole tick, per solver; plus a
+reference tick computed the straightforward way (plain ``casadi.Function``
+calls, QPs set up from scratch every tick) in the same run.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .fom import FOMController
+from .params import MPCSettings, SliderParams
+from .plant import Plant
+from .scenarios import make_scenario
+from .simulate import run_closed_loop
+
+PARTS = ("linearize", "update", "solve", "tick")
+
+
+class _Recorder:
+    """Wraps a controller and keeps every (x0, Xs, Us) it was asked to control."""
+
+    def __init__(self, inner):
+        self.inner, self.settings, self.calls = inner, inner.settings, []
+
+    def control(self, x0, Xs, Us):
+        self.calls.append((np.array(x0, float), np.array(Xs, float), np.array(Us, float)))
+        return self.inner.control(x0, Xs, Us)
+
+
+def replay_states(scenario: str, settings: MPCSettings) -> list:
+    rec = _Recorder(FOMController(settings=settings))
+    run_closed_loop(make_scenario(scenario), rec, Plant())
+    return rec.calls
+
+
+def stats_us(samples_s) -> dict:
+    a = np.asarray(samples_s, float) * 1e6
+    return {"median_us": float(np.median(a)), "p95_us": float(np.percentile(a, 95)),
+            "p99_us": float(np.percentile(a, 99)), "max_us": float(a.max()), "n": int(a.size)}
+
+
+def machine() -> dict:
+    cpu = platform.processor() or ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    load = os.getloadavg() if hasattr(os, "getloadavg") else (float("nan"),) * 3
+    return {"cpu": cpu, "cores": os.cpu_count(), "load_1_5_15": [round(v, 2) for v in load],
+            "python": platform.python_version()}
+
+
+def _timed(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return time.perf_counter() - t0, out
+
+
+def bench_fom(name: str, make_ctrl, states, reps: int, warmup: int) -> tuple[list, list]:
+    """Time linearize / update / per-family solve, and separately the whole tick.
+
+    Two passes over the replayed ticks, each with a fresh controller, so that every
+    solve is warm-started from the previous tick (as in closed loop), never from a
+    second solve of the same data.
+    """
+    ctrl = make_ctrl()
+    rec = {p: [] for p in PARTS}
+    rec.update({f"solve:{k}": [] for k in ctrl.families})
+    iters = []
+    for rep in range(reps):  # pass 1: the parts
+        for i, (x0, Xs, Us) in enumerate(states):
+            keep = rep > 0 or i >= warmup
+            dt_lin, _ = _timed(lambda: ctrl.data.fill(x0, Xs, Us))
+            dt_upd, _ = _timed(lambda: [t.update(ctrl.data) for t in ctrl.templates.values()])
+            per = {}
+            for k in ctrl.families:
+                per[k], r = _timed(lambda k=k: ctrl.solve_family(k))
+                if keep:
+                    iters.append(r.iterations)
+            if keep:
+                rec["linearize"].append(dt_lin)
+                rec["update"].append(dt_upd)
+                rec["solve"].append(sum(per.values()))
+                for k, v in per.items():
+                    rec[f"solve:{k}"].append(v)
+    ctrl, u0 = make_ctrl(), []
+    for rep in range(reps):  # pass 2: the whole tick, as the closed loop calls it
+        for i, (x0, Xs, Us) in enumerate(states):
+            dt, res = _timed(lambda: ctrl.control(x0, Xs, Us))
+            if rep > 0 or i >= warmup:
+                rec["tick"].append(dt)
+            if rep == reps - 1:
+                u0.append(res.u)
+    rows = [{"name": name, "part": p, **stats_us(v)} for p, v in rec.items() if v]
+    for r in rows:
+        if r["part"] == "solve":
+            r["iterations_median"] = float(np.median(iters))
+    return rows, u0
+
+
+def reference_tick(slider: SliderParams, settings: MPCSettings):
+    """The straightforward tick: plain casadi.Function calls, QPs set up from scratch."""
+    from . import model
+    from .qp import HorizonData, QPTemplate
+    from .solvers import make_solver
+    from .families import paper_families
+
+    sx = model.functions()["pscg_linearize"].map("ref", "serial", settings.N, [2, 3], [])
+    data = HorizonData(slider, settings)  # only its buffer layout is used
+    s, eps = slider.vector(), settings.epsilon
+
+    def tick(x0, Xs, Us):
+        X = np.column_stack([x0, Xs[:, 1:settings.N]])
+        outs = sx(X, Us, s, eps)  # numpy -> DM -> numpy, as a plain call does
+        for key, o in zip("ABFEDG", outs):
+            data.block(key)[:] = np.asarray(o).ravel(order="F")
+        data.block("xbar0")[:] = x0 - Xs[:, 0]
+        data.block("dxs")[:] = (Xs[:, 1:] - Xs[:, :-1]).ravel(order="F")
+        data.block("us")[:] = Us.ravel(order="F")
+        data.block("pys")[:] = Xs[3, 1:]
+        best = None
+        for name, sched in paper_families(settings.N).items():
+            t = QPTemplate(sched, settings, data)  # pattern built from scratch
+            t.update(data)
+            solver = make_solver("osqp", eps=settings.osqp_eps)
+            solver.setup(t.P, t.q, t.A(), t.l, t.u)
+            r = solver.solve()
+            if r.ok and (best is None or r.cost < best[1]):
+                best = (name, r.cost, Us[:, 0] + r.z[4 * settings.N:4 * settings.N + 2])
+        return best
+
+    return tick
+
+
+def call_overhead(N: int, calls: int = 2000) -> list:
+    """One horizon linearisation (N steps, all modes) through each calling path."""
+    from . import model, native
+
+    slider = SliderParams().vector()
+    X = np.zeros((4, N))
+    X[0] = 0.05 * 0.03 * np.arange(N)
+    U = np.tile([[0.05], [0.0]], (1, N))
+    nm = native.load()
+    ext = nm.linearize_horizon(N)
+    sx = model.functions()["pscg_linearize"].map("sx", "serial", N, [2, 3], [])
+    buf = native.Buffered(ext)
+    buf.arg_mat[0][:], buf.arg_mat[1][:], buf.args[2][:], buf.args[3][0] = X, U, slider, 0.005
+    paths = {
+        "compiled, FunctionBuffer": buf,
+        "compiled, numpy call": lambda: ext(X, U, slider, 0.005),
+        "casadi.Function (SX), numpy call": lambda: sx(X, U, slider, 0.005),
+    }
+    rows = []
+    for label, fn in paths.items():
+        n = calls if "Buffer" in label else calls // 10
+        for _ in range(20):
+            fn()
+        samples = []
+        for _ in range(n):
+            t0 = time.perf_counter()
+            fn()
+            samples.append(time.perf_counter() - t0)
+        rows.append({"name": f"linearize N={N}: {label}", "part": "linearize", "scenario": "-", **stats_us(samples)})
+    return rows
+
+
+def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks: int, progress=print) -> dict:
+    slider = SliderParams()
+    out = {"machine": machine(), "N": N, "h_s": 0.03, "repetitions": reps, "warmup_ticks": warmup,
+           "results": [], "agreement": []}
+    progress("timing one horizon linearisation through each calling path ...")
+    out["call_overhead"] = call_overhead(N)
+    for sc in scenarios:
+        settings = MPCSettings(N=N, v_t_max=0.3 if sc == "targets" else 0.1)
+        progress(f"[{sc}] recording closed-loop states (FOM, OSQP) ...")
+        states = replay_states(sc, settings)
+        progress(f"[{sc}] {len(states)} ticks to replay")
+        u0s = {}
+        for solver in solvers:
+            label, st = _solver_settings(solver, settings)
+            progress(f"[{sc}] timing fom-{label} ...")
+            r = reps if solver != "clarabel" else 1
+            rows, u0s[label] = bench_fom(f"fom-{label}", lambda st=st: FOMController(slider, st), states, r, warmup)
+            for row in rows:
+                row["scenario"] = sc
+                row["period_multiple"] = row["median_us"] * 1e-6 / settings.h if row["part"] == "tick" else None
+            out["results"] += rows
+        progress(f"[{sc}] timing the reference tick on {min(ref_ticks, len(states))} ticks ...")
+        ref = reference_tick(slider, settings)
+        sample = states[warmup:warmup + ref_ticks] if len(states) > warmup + ref_ticks else states
+        ref_t = [_timed(lambda s=s: ref(*s))[0] for s in sample]
+        out["results"].append({"name": "reference", "part": "tick", "scenario": sc, **stats_us(ref_t),
+                               "period_multiple": float(np.median(ref_t)) / settings.h})
+        base = "clarabel" if "clarabel" in u0s else next(iter(u0s))
+        for label, us in u0s.items():
+            if label == base:
+                continue
+            d = np.abs(np.array(us) - np.array(u0s[base])).max(axis=1)
+            out["agreement"].append({"scenario": sc, "a": label, "b": base, "max_du0": float(d.max()),
+                                     "median_du0": float(np.median(d)), "ticks": int(d.size)})
+    out["ratios"] = _ratios(out["results"])
+    return out
+
+
+def _solver_settings(solver: str, settings: MPCSettings):
+    if solver == "osqp":
+        return "osqp", settings
+    if solver == "osqp-tight":
+        return "osqp-tight", settings.with_(osqp_eps=1e-7)
+    if solver == "osqp-loose":
+        return "osqp-loose", settings.with_(osqp_eps=1e-3)
+    return solver, settings.with_(solver=solver)
+
+
+def _ratios(results) -> list:
+    out = []
+    for sc in sorted({r["scenario"] for r in results}):
+        ref = [r for r in results if r["scenario"] == sc and r["name"] == "reference"]
+        for r in results:
+            if r["scenario"] == sc and r["part"] == "tick" and r["name"] != "reference" and ref:
+                out.append({"scenario": sc, "name": r["name"],
+                            "speedup_vs_reference_median": ref[0]["median_us"] / r["median_us"]})
+    return out
+
+
+def format_table(out: dict) -> str:
+    m = out["machine"]
+    lines = [f"machine: {m['cpu']}, {m['cores']} cores, load {m['load_1_5_15']}; N = {out['N']}, "
+             f"h = {out['h_s'] * 1e3:.0f} ms; {out['repetitions']} repetitions, warm-up excluded",
+             f"{'scenario':<8} {'name':<16} {'part':<12} {'median':>9} {'p95':>9} {'p99':>9} {'max':>9} "
+             f"{'n':>6} {'iters':>6} {'x period':>9}",
+             "-" * 104]
+    for r in out["results"]:
+        it = r.get("iterations_median")
+        pm = r.get("period_multiple")
+        lines.append(f"{r['scenario']:<8} {r['name']:<16} {r['part']:<12} {r['median_us']:9.1f} {r['p95_us']:9.1f} "
+                     f"{r['p99_us']:9.1f} {r['max_us']:9.1f} {r['n']:6d} {'' if it is None else f'{it:6.0f}':>6} "
+                     f"{'' if pm is None else f'{pm:9.4f}':>9}")
+    lines.append("(times in microseconds; 'x period' = median tick / control period)")
+    for r in out.get("call_overhead", []):
+        lines.append(f"{r['name']:<58} median {r['median_us']:8.2f} us, p99 {r['p99_us']:8.2f} us (n = {r['n']})")
+    for a in out["agreement"]:
+        lines.append(f"{a['scenario']}: |u0({a['a']}) - u0({a['b']})| max {a['max_du0']:.2e} m/s, "
+                     f"median {a['median_du0']:.2e} m/s over {a['ticks']} ticks")
+    for r in out["ratios"]:
+        lines.append(f"{r['scenario']}: {r['name']} tick is {r['speedup_vs_reference_median']:.1f}x faster "
+                     f"than the reference (medians)")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0])
+    ap.add_argument("--scenarios", default="line,targets", help="comma-separated (default line,targets)")
+    ap.add_argument("--solvers", default="osqp,osqp-tight,clarabel",
+                    help="comma-separated: osqp (defaults), osqp-tight (eps 1e-7), osqp-loose (eps 1e-3), clarabel")
+    ap.add_argument("--N", type=int, default=35, help="horizon (default 35)")
+    ap.add_argument("--reps", type=int, default=3, help="replays of the recorded ticks per solver (default 3)")
+    ap.add_argument("--warmup", type=int, default=5, help="ticks excluded at the start (default 5)")
+    ap.add_argument("--ref-ticks", type=int, default=40, help="ticks of the reference implementation (default 40)")
+    ap.add_argument("--json", type=Path, default=None, help="write the results as JSON")
+    args = ap.parse_args(argv)
+    scen = [s.strip() for s in args.scenarios.split(",") if s.strip()]
+    solvers = [s.strip() for s in args.solvers.split(",") if s.strip()]
+    try:
+        for s in scen:
+            make_scenario(s)
+        bad = [s for s in solvers if s not in ("osqp", "osqp-tight", "osqp-loose", "clarabel")]
+        if bad:
+            raise ValueError(f"unknown solver(s) {bad}")
+        MPCSettings(N=args.N)
+        if args.reps < 1 or args.warmup < 0:
+            raise ValueError("--reps must be >= 1 and --warmup >= 0")
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    out = run_benchmark(scen, solvers, args.N, args.reps, args.warmup, args.ref_ticks,
+                        progress=lambda s: print(s, file=sys.stderr, flush=True))
+    print(format_table(out))
+    if args.json:
+        args.json.write_text(json.dumps(out, indent=2) + "\n")
+        print(f"wrote {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

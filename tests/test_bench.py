@@ -1,0 +1,33 @@
+"""The benchmark command produces the figures it promises (no timing assertions)."""
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def test_bench_reports_every_part_as_json(tmp_path):
+    out = tmp_path / "b.json"
+    p = subprocess.run([sys.executable, "-m", "pushslider_cg.bench", "--scenarios", "line", "--solvers",
+                        "osqp,clarabel", "--reps", "1", "--ref-ticks", "3", "--json", str(out)],
+                       capture_output=True, text=True, cwd=REPO)
+    assert p.returncode == 0, p.stderr
+    data = json.loads(out.read_text())
+    rows = data["results"]
+    names = {r["name"] for r in rows}
+    assert {"fom-osqp", "fom-clarabel", "reference"} <= names
+    for part in ("linearize", "update", "solve", "tick"):
+        assert any(r["name"] == "fom-osqp" and r["part"] == part for r in rows), part
+    for r in rows:
+        assert r["n"] > 0 and 0 < r["median_us"] <= r["p95_us"] <= r["p99_us"] <= r["max_us"]
+    assert data["machine"]["cores"] >= 1 and "load_1_5_15" in data["machine"]
+    agree = data["agreement"][0]
+    assert agree["a"] == "osqp" and agree["b"] == "clarabel" and agree["max_du0"] < 1e-4
+    assert data["ratios"] and "x period" in p.stdout and "faster than the reference" in p.stdout
+
+
+def test_bench_rejects_unknown_solvers():
+    p = subprocess.run([sys.executable, "-m", "pushslider_cg.bench", "--solvers", "gurobi"],
+                       capture_output=True, text=True, cwd=REPO)
+    assert p.returncode == 2 and "gurobi" in p.stderr
