@@ -85,7 +85,7 @@ def bench_fom(name: str, make_ctrl, states, reps: int, warmup: int) -> tuple[lis
         for i, (x0, Xs, Us) in enumerate(states):
             keep = rep > 0 or i >= warmup
             dt_lin, _ = _timed(lambda: ctrl.data.fill(x0, Xs, Us))
-            dt_upd, _ = _timed(lambda: [t.update(ctrl.data) for t in ctrl.templates.values()])
+            dt_upd, _ = _timed(lambda: ctrl._group.update(ctrl.data))
             per = {}
             for k in ctrl.families:
                 per[k], r = _timed(lambda k=k: ctrl.solve_family(k))

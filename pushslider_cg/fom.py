@@ -15,7 +15,7 @@ from . import native
 from .families import paper_families
 from .model import MODES, NU, NX
 from .params import MPCSettings, SliderParams
-from .qp import HorizonData, QPTemplate, unpack
+from .qp import HorizonData, QPTemplate, TemplateGroup, unpack
 from .solvers import QPResult, make_solver
 
 
@@ -58,6 +58,7 @@ class FOMController:
             raise ValueError("families must name at least one mode schedule")
         self.data = HorizonData(self.slider, self.settings, model)
         self.templates = {k: QPTemplate(s, self.settings, self.data) for k, s in self.families.items()}
+        self._group = TemplateGroup(list(self.templates.values()))
         factory = solver_factory or self._default_solver
         self.solvers = {k: factory() for k in self.families}
         self._set_up: set = set()
@@ -76,17 +77,24 @@ class FOMController:
     def prepare(self, x0, Xs, Us) -> None:
         """Fill every family's QP numbers for this tick (linearisation + gathers)."""
         self.data.fill(x0, Xs, Us)
-        for t in self.templates.values():
-            t.update(self.data)
+        self._group.update(self.data)
 
     def solve_family(self, name: str) -> QPResult:
+        """Solve one family's QP; a backend that raises is reported as failed, not propagated."""
         t, solver = self.templates[name], self.solvers[name]
-        if name not in self._set_up:
-            solver.setup(t.P, t.q, t.A(), t.l, t.u)  # once: the pattern never changes
-            self._set_up.add(name)
-        else:
-            solver.update(t.Ax, t.l, t.u)
-        return solver.solve()
+        try:
+            if name not in self._set_up:
+                solver.setup(t.P, t.q, t.A(), t.l, t.u)  # once: the pattern never changes
+                self._set_up.add(name)
+            else:
+                solver.update(t.Ax, t.l, t.u)
+            r = solver.solve()
+        except Exception as e:  # noqa: BLE001 - any backend fault becomes a failed family
+            return QPResult(False, f"solver error: {type(e).__name__}: {e}", None, float("nan"), 0, 0.0)
+        if r.ok and not (r.z is not None and np.all(np.isfinite(r.z)) and np.isfinite(r.cost)):
+            return QPResult(False, f"{r.status} but non-finite solution", None, float("nan"), r.iterations,
+                            r.solve_time_s)
+        return r
 
     def control(self, x0, Xs, Us) -> ControlResult:
         """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""

@@ -99,15 +99,27 @@ class HorizonData:
 
 @dataclass
 class _Affine:
-    """values = c0 + sum_k c[:, k] * buf[idx[:, k]]"""
+    """values = c0 + sum_k c[:, k] * buf[idx[:, k]], i.e. the affine map c0 + M buf.
+
+    (c0, c, idx) describe it term by term (what a C port copies); eval uses the
+    equivalent sparse matrix M, one CSR mat-vec for the whole gather.
+    """
 
     c0: np.ndarray
     c: np.ndarray
     idx: np.ndarray
 
+    def matrix(self, n_buf: int) -> sp.csr_matrix:
+        rows = np.repeat(np.arange(self.c0.size), self.c.shape[1])
+        M = sp.csr_matrix((self.c.ravel(), (rows, self.idx.ravel())), shape=(self.c0.size, n_buf))
+        M.eliminate_zeros()
+        return M
+
     def eval(self, buf: np.ndarray, out: np.ndarray) -> np.ndarray:
-        np.einsum("ik,ik->i", self.c, buf[self.idx], out=out)
-        out += self.c0
+        M = self.__dict__.get("_M")
+        if M is None or M.shape[1] != buf.size:
+            M = self.__dict__["_M"] = self.matrix(buf.size)
+        np.add(M @ buf, self.c0, out=out)
         return out
 
 
@@ -243,6 +255,37 @@ class QPTemplate:
 
     def A(self) -> sp.csc_matrix:
         return sp.csc_matrix((self.Ax.copy(), self.A_indices, self.A_indptr), shape=(self.m, self.nz))
+
+
+class TemplateGroup:
+    """Several templates on one HorizonData, updated by a single gather.
+
+    Their A values and bounds become views of one output array, so a tick costs
+    one einsum for all families instead of three per family.
+    """
+
+    def __init__(self, templates: list[QPTemplate]):
+        parts = []
+        for t in templates:
+            parts += [t._Aval, t._lo, t._up]
+        K = max(p.c.shape[1] for p in parts)
+
+        def pad(a, fill):
+            return np.hstack([a, np.full((a.shape[0], K - a.shape[1]), fill, a.dtype)])
+
+        self._all = _Affine(np.concatenate([p.c0 for p in parts]),
+                            np.vstack([pad(p.c, 0.0) for p in parts]),
+                            np.vstack([pad(p.idx, 0) for p in parts]))  # padded terms: coefficient 0
+        self.out = np.zeros(self._all.c0.size)
+        start = 0
+        for t in templates:
+            for attr in ("Ax", "l", "u"):
+                n = getattr(t, attr).size
+                setattr(t, attr, self.out[start:start + n])
+                start += n
+
+    def update(self, data: HorizonData) -> None:
+        self._all.eval(data.buf, self.out)
 
 
 def cost_matrix(settings: MPCSettings) -> sp.csc_matrix:

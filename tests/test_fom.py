@@ -185,3 +185,24 @@ def test_bad_states_are_rejected(x0, match):
 def test_p_y_bound_beyond_the_face_is_rejected():
     with pytest.raises(ValueError, match="p_y_max"):
         FOMController(settings=MPCSettings(p_y_max=0.05))
+
+
+class RaisingSolver(FailingSolver):
+    def solve(self):
+        raise RuntimeError("segfault avoided (injected)")
+
+
+class LyingSolver(FailingSolver):
+    """Claims success but returns NaN: must not be used."""
+
+    def solve(self):
+        return QPResult(True, "solved", np.full(6 * N, np.nan), 0.0, 1, 0.0)
+
+
+@pytest.mark.parametrize("double", [RaisingSolver, LyingSolver])
+def test_broken_backends_are_failures_not_answers(double):
+    ctrl = FOMController(solver_factory=double)
+    Xs, Us = line_nominal(0.0, N, H)
+    res = ctrl.control([0, 0, 0, 0], Xs, Us)
+    assert res.family is None and res.fallback and np.all(np.isfinite(res.u))
+    assert all(v != "solved" or double is LyingSolver for v in res.statuses.values())
