@@ -136,7 +136,7 @@ def reference_tick(slider: SliderParams, settings: MPCSettings):
         for name, sched in paper_families(settings.N).items():
             t = QPTemplate(sched, settings, data)  # pattern built from scratch
             t.update(data)
-            solver = make_solver("osqp", eps=settings.osqp_eps)
+            solver = make_solver("osqp", eps=settings.osqp_eps, polish=settings.osqp_polish)
             solver.setup(t.P, t.q, t.A(), t.l, t.u)
             r = solver.solve()
             if r.ok and (best is None or r.cost < best[1]):
@@ -191,6 +191,9 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
         progress(f"[{sc}] {len(states)} ticks to replay")
         u0s = {}
         for solver in solvers:
+            if solver == "c":
+                out["results"] += _bench_c(slider, settings, states, reps, warmup, sc, progress)
+                continue
             label, st = _solver_settings(solver, settings)
             progress(f"[{sc}] timing fom-{label} ...")
             r = reps if solver != "clarabel" else 1
@@ -216,6 +219,22 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
     return out
 
 
+def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list:
+    """The whole tick in the generated C controller (OSQP code generation), timed in C."""
+    from . import ccontroller
+
+    progress(f"[{scenario}] timing fom-osqp-c (the tick in C; builds build/controller/ if needed) ...")
+    try:
+        c = ccontroller.CFOMController(slider, settings)
+    except Exception as e:  # noqa: BLE001 - no compiler, or a horizon the C build does not cover
+        progress(f"[{scenario}] C controller unavailable: {e}")
+        return []
+    t = c.time_ticks(states, max(reps, 3))[:, warmup:]
+    row = {"name": "fom-osqp-c", "part": "tick", "scenario": scenario, **stats_us(t.ravel()),
+           "period_multiple": float(np.median(t)) / settings.h}
+    return [row]
+
+
 def _solver_settings(solver: str, settings: MPCSettings):
     if solver == "osqp":
         return "osqp", settings
@@ -223,6 +242,8 @@ def _solver_settings(solver: str, settings: MPCSettings):
         return "osqp-tight", settings.with_(osqp_eps=1e-7)
     if solver == "osqp-loose":
         return "osqp-loose", settings.with_(osqp_eps=1e-3)
+    if solver == "osqp-raw":
+        return "osqp-raw", settings.with_(osqp_eps=1e-3, osqp_polish=False)
     return solver, settings.with_(solver=solver)
 
 
@@ -265,8 +286,10 @@ def format_table(out: dict) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", default="line,targets", help="comma-separated (default line,targets)")
-    ap.add_argument("--solvers", default="osqp,osqp-tight,clarabel",
-                    help="comma-separated: osqp (defaults), osqp-tight (eps 1e-7), osqp-loose (eps 1e-3), clarabel")
+    ap.add_argument("--solvers", default="osqp,osqp-loose,clarabel,c",
+                    help="comma-separated: osqp (our defaults: eps 1e-5, polish), osqp-loose (eps 1e-3, polish), "
+                         "osqp-tight (eps 1e-7), osqp-raw (OSQP's own defaults: eps 1e-3, no polish), "
+                         "clarabel, c (the whole tick in the generated C controller)")
     ap.add_argument("--N", type=int, default=35, help="horizon (default 35)")
     ap.add_argument("--reps", type=int, default=3, help="replays of the recorded ticks per solver (default 3)")
     ap.add_argument("--warmup", type=int, default=5, help="ticks excluded at the start (default 5)")
@@ -278,7 +301,7 @@ def main(argv=None) -> int:
     try:
         for s in scen:
             make_scenario(s)
-        bad = [s for s in solvers if s not in ("osqp", "osqp-tight", "osqp-loose", "clarabel")]
+        bad = [s for s in solvers if s not in ("osqp", "osqp-tight", "osqp-loose", "clarabel", "c", "osqp-raw")]
         if bad:
             raise ValueError(f"unknown solver(s) {bad}")
         MPCSettings(N=args.N)

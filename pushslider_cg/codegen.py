@@ -42,7 +42,22 @@ def _casadi_c(funs: dict[str, ca.Function]) -> tuple[str, str]:
     cg = ca.CodeGenerator(LIB_NAME + ".c", {"with_header": True, "indent": 2})
     for f in funs.values():
         cg.add(f)
-    return _mark_parameters_used(cg.dump()), _casadi_header(funs)
+    return _prefix_types(_mark_parameters_used(cg.dump())), _prefix_types(_casadi_header(funs))
+
+
+def _prefix_types(text: str) -> str:
+    """CasADi's casadi_real / casadi_int macros become pscg_real / pscg_int, so that every
+    symbol and macro a C user sees carries the one prefix."""
+    return re.sub(r"\bcasadi_int\b", "pscg_int", re.sub(r"\bcasadi_real\b", "pscg_real", text))
+
+
+def _work_sizes(c_text: str, name: str) -> dict:
+    """Work-array sizes as the generated C reports them (from NAME_work), in elements."""
+    m = re.search(rf"int {name}_work\((.*?)\{{(.*?)return 0;", c_text, re.S)
+    if not m:
+        raise RuntimeError(f"{name}_work not found in the generated code")
+    sizes = dict(re.findall(r"\*(sz_\w+) = (\d+);", m.group(2)))
+    return {k: int(sizes[k]) for k in ("sz_arg", "sz_res", "sz_iw", "sz_w")}
 
 
 _FUNC_DEF = re.compile(r"^(?:static |CASADI_SYMBOL_EXPORT )?\w[\w\s\*]*?\b(\w+)\(([^()]*)\)\s*\{\s*$")
@@ -88,18 +103,18 @@ def _banner(model_hash: str, what: str) -> str:
     )
 
 
-def _signature(f: ca.Function) -> dict:
+def _signature(f: ca.Function, c_text: str) -> dict:
     def io(n, name, size):
         return [{"name": name(i), "shape": list(size(i))} for i in range(n)]
 
     return {
         "inputs": io(f.n_in(), f.name_in, f.size_in),
         "outputs": io(f.n_out(), f.name_out, f.size_out),
-        "work": {"sz_arg": f.sz_arg(), "sz_res": f.sz_res(), "sz_iw": f.sz_iw(), "sz_w": f.sz_w()},
+        "work": _work_sizes(c_text, f.name()),
     }
 
 
-def _doc_header(funs: dict[str, ca.Function], model_hash: str) -> str:
+def _doc_header(funs: dict[str, ca.Function], model_hash: str, c_text: str) -> str:
     """pscg.h: the documented entry point for C users (dimension macros, work sizes)."""
     lines = [
         _banner(model_hash, "pscg.h: pusher-slider model functions (Hogan & Rodriguez 2016)."),
@@ -121,15 +136,20 @@ def _doc_header(funs: dict[str, ca.Function], model_hash: str) -> str:
         "#define PSCG_MODE_SLIDE_DOWN 3",
         "",
         "/* Every function has the CasADi calling convention:",
-        " *   int NAME(const double** arg, double** res, long long* iw, double* w, int mem);",
+        " *   int NAME(const pscg_real** arg, pscg_real** res, pscg_int* iw, pscg_real* w, int mem);",
+        " * (pscg_real is double, pscg_int long long int, unless defined before inclusion.)",
         " * arg[i] / res[i] point to dense column-major arrays of the shapes below; iw and w are",
-        " * work arrays owned by the caller (sizes below, in elements). Nothing is allocated and",
-        " * no global is written, so concurrent calls with separate work arrays are safe.",
-        " * Returns 0 on success. */",
+        " * work arrays owned by the caller (sizes below, in elements; the pointer arrays arg/res",
+        " * need SZ_ARG / SZ_RES slots); mem is 0. Nothing is allocated and no global is",
+        " * written, so concurrent calls with separate work arrays are safe. Returns 0 on success.",
+        " *",
+        " * Units: x = [m, m, rad, m]; u and eps in m/s; x_dot in [m/s, m/s, rad/s, m/s];",
+        " * gamma = v_t / v_n on a motion-cone edge (-); cone rows h(x, u) <= 0 and G = -h in m/s;",
+        " * A = d x_dot / d x, B = d x_dot / d u, E = dh/dx, D = dh/du in the matching units. */",
         "",
     ]
     for name, f in funs.items():
-        sig = _signature(f)
+        sig = _signature(f, c_text)
         up = name.upper()
         lines.append(f"/* {name}: {_doc_of(name)}")
         for kind in ("inputs", "outputs"):
@@ -171,12 +191,12 @@ def generate(horizon: int = DEFAULT_HORIZON) -> tuple[list[GeneratedFile], dict]
         "casadi_version": ca.__version__,
         "model_sha256": model_hash,
         "default_horizon": horizon,
-        "functions": {name: _signature(f) for name, f in funs.items()},
+        "functions": {name: _signature(f, c_text) for name, f in funs.items()},
     }
     files = [
         GeneratedFile(LIB_NAME + ".c", _banner(model_hash, f"{LIB_NAME}.c: model functions.") + c_text),
         GeneratedFile(LIB_NAME + ".h", _banner(model_hash, f"{LIB_NAME}.h: declarations.") + h_text),
-        GeneratedFile("pscg.h", _doc_header(funs, model_hash)),
+        GeneratedFile("pscg.h", _doc_header(funs, model_hash, c_text)),
         GeneratedFile("manifest.json", json.dumps(manifest, indent=2, sort_keys=True) + "\n"),
     ]
     return files, manifest

@@ -70,7 +70,7 @@ class FOMController:
     def _default_solver(self):
         s = self.settings
         if s.solver == "osqp":
-            return make_solver("osqp", eps=s.osqp_eps)
+            return make_solver("osqp", eps=s.osqp_eps, polish=s.osqp_polish)
         return make_solver(s.solver)
 
     # ------------------------------------------------------------------

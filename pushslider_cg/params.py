@@ -167,6 +167,7 @@ class MPCSettings:
     epsilon: float = 0.005
     solver: str = "osqp"
     osqp_eps: float = 1e-5
+    osqp_polish: bool = True
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
@@ -189,6 +190,8 @@ class MPCSettings:
         if self.epsilon < 0:
             raise ValueError(f"epsilon must be >= 0, got {self.epsilon!r}")
         set_("osqp_eps", check_positive("osqp_eps", self.osqp_eps))
+        if not isinstance(self.osqp_polish, (bool, np.bool_)):
+            raise ValueError(f"osqp_polish must be true or false, got {self.osqp_polish!r}")
         if self.solver not in SOLVERS:
             raise ValueError(f"solver must be one of {list(SOLVERS)}, got {self.solver!r}")
 

@@ -1,0 +1,282 @@
+"""The C Family-of-Modes controller (``controller_codegen``) called from Python via ctypes.
+
+``CFOMController(slider, settings).control(x0, Xs, Us)`` has the interface of
+:meth:`pushslider_cg.fom.FOMController.control` (it drops into ``simulate.run_closed_loop``)
+but the whole tick runs in the generated C: linearisation, gathers, three OSQP solves,
+polish, choice, fallback.  ``time_ticks`` measures the tick in C (clock_gettime around
+each ``pscg_fom_tick``, no Python in the loop).
+
+The C controller's OSQP workspaces are process globals (OSQP code generation), so each
+instance loads its own copy of the shared library: instances are independent.
+
+    python -m pushslider_cg.ccontroller          # C tick vs Python tick on the paper's runs
+"""
+from __future__ import annotations
+
+import argparse
+import ctypes
+import os
+import shutil
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from . import controller_codegen
+from .fom import check_state
+from .model import NU, NX
+from .params import MPCSettings, SliderParams
+
+FALLBACKS = {0: None, 1: "previous plan", 2: "v_n_min straight"}
+OSQP_STATUS = {1: "solved", 2: "solved inaccurate", 3: "primal infeasible", 4: "primal infeasible inaccurate",
+               5: "dual infeasible", 6: "dual infeasible inaccurate", 7: "maximum iterations reached",
+               8: "run time limit reached", 9: "problem non convex", 10: "interrupted", 11: "unsolved",
+               -1: "bounds update rejected", -2: "matrix update rejected"}
+POLISH = {-1: "failed", 0: "not performed", 1: "success"}
+ERRORS = {-1: "NULL argument", -2: "non-finite input", -3: "invalid settings", -4: "linearisation failed",
+          -5: "OSQP workspace reset failed", -6: "another controller owns the OSQP workspaces"}
+
+
+class _Settings(ctypes.Structure):
+    _fields_ = [("h", ctypes.c_double), ("v_n_min", ctypes.c_double), ("v_n_max", ctypes.c_double),
+                ("v_t_max", ctypes.c_double), ("p_y_max", ctypes.c_double), ("epsilon", ctypes.c_double),
+                ("slider", ctypes.c_double * 3)]
+
+
+def _result_type(nfam: int):
+    class _Result(ctypes.Structure):
+        _fields_ = [("u", ctypes.c_double * NU), ("family", ctypes.c_int), ("fallback", ctypes.c_int),
+                    ("cost", ctypes.c_double * nfam), ("status", ctypes.c_int * nfam),
+                    ("iterations", ctypes.c_int * nfam), ("polish", ctypes.c_int * nfam)]
+    return _Result
+
+
+@dataclass
+class CControlResult:
+    u: np.ndarray
+    family: str | None  # None on fallback
+    costs: dict
+    statuses: dict
+    iterations: dict
+    polish: dict
+    fallback: str | None = None
+    failed: list = field(default_factory=list)
+    family_index: int = -1
+
+
+def runtime_settings(slider: SliderParams, settings: MPCSettings) -> _Settings:
+    s = _Settings(settings.h, settings.v_n_min, settings.v_n_max, settings.v_t_max, settings.p_y_max,
+                  settings.epsilon)
+    s.slider[:] = slider.vector().tolist()
+    return s
+
+
+def _load_private_copy(lib: Path) -> ctypes.CDLL:
+    """dlopen a private copy (its own OSQP workspaces); the file is unlinked at once."""
+    fd, tmp = tempfile.mkstemp(prefix="pscg_fom_", suffix=".so")
+    os.close(fd)
+    try:
+        shutil.copyfile(lib, tmp)
+        return ctypes.CDLL(tmp, mode=os.RTLD_LOCAL if hasattr(os, "RTLD_LOCAL") else 0)
+    finally:
+        os.unlink(tmp)
+
+
+class CFOMController:
+    """The generated C controller for (slider, settings); builds it on first use."""
+
+    def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
+                 families: dict | None = None, build_dir: Path | None = None):
+        self.slider = slider or SliderParams()
+        self.settings = settings or MPCSettings()
+        if self.settings.p_y_max > 0.5 * self.slider.b:
+            raise ValueError(f"mpc.p_y_max ({self.settings.p_y_max} m) lies beyond the face: it must be "
+                             f"<= b/2 = {0.5 * self.slider.b} m")
+        self.folder = controller_codegen.ensure(self.slider, self.settings, families, build_dir)
+        lib = self._lib = _load_private_copy(self.folder / controller_codegen.LIBRARY)
+        N, nfam, nz = ctypes.c_int(), ctypes.c_int(), ctypes.c_int()
+        lib.pscg_fom_dims(ctypes.byref(N), ctypes.byref(nfam), ctypes.byref(nz))
+        if N.value != self.settings.N:
+            raise controller_codegen.ControllerBuildError(f"{self.folder}: built for N = {N.value}, not {self.settings.N}")
+        self.N, self.nfam = N.value, nfam.value
+        self._Result = _result_type(self.nfam)
+        lib.pscg_fom_sizeof.restype = ctypes.c_ulong
+        lib.pscg_fom_family_name.restype = ctypes.c_char_p
+        lib.pscg_fom_family_schedule.restype = ctypes.c_char_p
+        P = ctypes.POINTER(ctypes.c_double)
+        lib.pscg_fom_tick.argtypes = [ctypes.c_void_p, P, P, P, ctypes.POINTER(self._Result)]
+        lib.pscg_fom_init.argtypes = [ctypes.c_void_p, ctypes.POINTER(_Settings)]
+        lib.pscg_fom_set_settings.argtypes = [ctypes.c_void_p, ctypes.POINTER(_Settings)]
+        lib.pscg_fom_plan.argtypes = [ctypes.c_void_p, P]
+        lib.pscg_fom_time_ticks.argtypes = [ctypes.c_void_p, ctypes.POINTER(_Settings), ctypes.c_int, P, P, P,
+                                            ctypes.c_int, P, ctypes.c_void_p]
+        self.families = [lib.pscg_fom_family_name(i).decode() for i in range(self.nfam)]
+        self.schedules = {k: lib.pscg_fom_family_schedule(i).decode() for i, k in enumerate(self.families)}
+        self.struct_bytes = int(lib.pscg_fom_sizeof())
+        self._mem = ctypes.create_string_buffer(self.struct_bytes)
+        self._csettings = runtime_settings(self.slider, self.settings)
+        self._res = self._Result()
+        self._x0 = np.zeros(NX)
+        self._Xs = np.zeros(NX * (self.N + 1))
+        self._Us = np.zeros(NU * self.N)
+        self.reset()
+
+    def _check(self, rc: int, what: str):
+        if rc != 0:
+            raise RuntimeError(f"{what}: {ERRORS.get(rc, rc)}")
+
+    def reset(self) -> None:
+        """Back to the state of a fresh controller (cold OSQP workspaces, no plan)."""
+        self._check(self._lib.pscg_fom_init(self._mem, ctypes.byref(self._csettings)), "pscg_fom_init")
+
+    @staticmethod
+    def _ptr(a: np.ndarray):
+        return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
+
+    def control(self, x0, Xs, Us) -> CControlResult:
+        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
+        N = self.N
+        x0 = check_state("x0 (measured state)", x0)
+        Xs, Us = np.asarray(Xs, float), np.asarray(Us, float)
+        if Xs.shape != (NX, N + 1) or Us.shape != (NU, N):
+            raise ValueError(f"nominal must be Xs (4, {N + 1}) and Us (2, {N}); got {Xs.shape}, {Us.shape}")
+        if not (np.all(np.isfinite(Xs)) and np.all(np.isfinite(Us))):
+            raise ValueError("nominal trajectory contains non-finite values")
+        self._x0[:] = x0
+        self._Xs[:] = Xs.ravel(order="F")
+        self._Us[:] = Us.ravel(order="F")
+        r = self._res
+        self._check(self._lib.pscg_fom_tick(self._mem, self._ptr(self._x0), self._ptr(self._Xs), self._ptr(self._Us),
+                                            ctypes.byref(r)), "pscg_fom_tick")
+        names = self.families
+        fam = names[r.family] if r.family >= 0 else None
+        return CControlResult(
+            u=np.array(r.u[:]), family=fam, family_index=r.family,
+            costs={k: float(r.cost[i]) for i, k in enumerate(names)},
+            statuses={k: OSQP_STATUS.get(r.status[i], str(r.status[i])) for i, k in enumerate(names)},
+            iterations={k: int(r.iterations[i]) for i, k in enumerate(names)},
+            polish={k: POLISH.get(r.polish[i], str(r.polish[i])) for i, k in enumerate(names)},
+            fallback=FALLBACKS[r.fallback], failed=[k for i, k in enumerate(names) if r.status[i] != 1])
+
+    def plan(self) -> np.ndarray | None:
+        """The last plan's absolute inputs (2, N), or None."""
+        out = np.zeros(NU * self.N)
+        if self._lib.pscg_fom_plan(self._mem, self._ptr(out)) != 0:
+            return None
+        return out.reshape((NU, self.N), order="F")
+
+    def time_ticks(self, ticks, repeats: int = 20) -> np.ndarray:
+        """Each tick's time in C (s), shape (repeats, len(ticks)): the ticks [(x0, Xs, Us)]
+        replayed `repeats` times, each replay from a fresh controller.  Resets afterwards."""
+        x0s, Xss, Uss = pack_ticks(ticks, self.N)
+        out = np.zeros(repeats * len(ticks))
+        rc = self._lib.pscg_fom_time_ticks(self._mem, ctypes.byref(self._csettings), len(ticks), self._ptr(x0s),
+                                           self._ptr(Xss), self._ptr(Uss), repeats, self._ptr(out), None)
+        self.reset()
+        self._check(rc, "pscg_fom_time_ticks")
+        return out.reshape(repeats, len(ticks))
+
+
+def pack_ticks(ticks, N: int):
+    x0s = np.ascontiguousarray(np.concatenate([np.asarray(x, float).reshape(NX) for x, _, _ in ticks] or [[]]))
+    Xss = np.ascontiguousarray(np.concatenate([np.asarray(X, float).ravel(order="F") for _, X, _ in ticks] or [[]]))
+    Uss = np.ascontiguousarray(np.concatenate([np.asarray(U, float).ravel(order="F") for _, _, U in ticks] or [[]]))
+    if x0s.size != NX * len(ticks) or Xss.size != NX * (N + 1) * len(ticks) or Uss.size != NU * N * len(ticks):
+        raise ValueError(f"ticks must be (x0 (4,), Xs (4, {N + 1}), Us (2, {N}))")
+    return x0s, Xss, Uss
+
+
+def write_ticks(path: Path, ticks, slider: SliderParams, settings: MPCSettings) -> Path:
+    """The harness's input file (see pscg_fom_harness.c): settings, then one tick per line."""
+    N = settings.N
+    s = runtime_settings(slider, settings)
+    vals = [s.h, s.v_n_min, s.v_n_max, s.v_t_max, s.p_y_max, s.epsilon, *s.slider]
+    lines = [f"pscg_fom_ticks {N} {len(ticks)}", "settings " + " ".join(repr(float(v)) for v in vals)]
+    for x0, Xs, Us in ticks:
+        nums = np.concatenate([np.asarray(x0, float).reshape(NX), np.asarray(Xs, float).ravel(order="F"),
+                               np.asarray(Us, float).ravel(order="F")])
+        lines.append(" ".join(repr(float(v)) for v in nums))
+    Path(path).write_text("\n".join(lines) + "\n")
+    return Path(path)
+
+
+# --------------------------------------------------------------------------- benchmark
+class _Recorder:
+    """A controller that records every (x0, Xs, Us) it is asked about."""
+
+    def __init__(self, inner):
+        self.inner, self.settings, self.ticks = inner, inner.settings, []
+
+    def control(self, x0, Xs, Us):
+        self.ticks.append((np.array(x0, float), np.array(Xs, float), np.array(Us, float)))
+        return self.inner.control(x0, Xs, Us)
+
+
+def closed_loop_ticks(scenario_name: str, slider: SliderParams | None = None, settings: MPCSettings | None = None,
+                      controller=None):
+    """(settings, ticks [(x0, Xs, Us)], summary) of a closed-loop run of a scenario with the
+    Python FOMController (or `controller`), recording exactly what the controller was given."""
+    from . import plant, scenarios, simulate
+    from .fom import FOMController
+
+    slider = slider or SliderParams()
+    sc = scenarios.make_scenario(scenario_name)
+    settings = settings or (MPCSettings(v_t_max=0.3) if scenario_name == "targets" else MPCSettings())
+    rec = _Recorder(controller or FOMController(slider, settings))
+    log = simulate.run_closed_loop(sc, rec, plant.Plant(slider))
+    summary = simulate.summarize(log, sc, "fom", settings.solver)
+    return settings, rec.ticks, summary
+
+
+def python_tick_times(ticks, slider, settings, repeats: int = 3) -> np.ndarray:
+    """FOMController.control timed per tick (perf_counter), each replay from a fresh controller."""
+    from .fom import FOMController
+
+    out = np.zeros((repeats, len(ticks)))
+    for r in range(repeats):
+        ctrl = FOMController(slider, settings)
+        for k, (x0, Xs, Us) in enumerate(ticks):
+            t0 = time.perf_counter()
+            ctrl.control(x0, Xs, Us)
+            out[r, k] = time.perf_counter() - t0
+    return out
+
+
+def stats_ms(t: np.ndarray) -> dict:
+    ms = np.asarray(t).ravel() * 1e3
+    return {"median": float(np.median(ms)), "p99": float(np.percentile(ms, 99)), "max": float(ms.max()),
+            "samples": int(ms.size)}
+
+
+def benchmark(scenarios=("line", "targets"), c_repeats: int = 10, py_repeats: int = 3) -> dict:
+    """C tick vs Python tick (median, p99, ms) on the ticks of each scenario's Python run."""
+    out = {}
+    slider = SliderParams()
+    for name in scenarios:
+        settings, ticks, _ = closed_loop_ticks(name, slider)
+        c = CFOMController(slider, settings)
+        c_t = c.time_ticks(ticks, c_repeats)
+        py_t = python_tick_times(ticks, slider, settings, py_repeats)
+        out[name] = {"ticks": len(ticks), "c_ms": stats_ms(c_t), "python_ms": stats_ms(py_t)}
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description="C Family-of-Modes tick vs the Python tick, same ticks, same run")
+    ap.add_argument("--scenario", action="append", choices=["line", "targets"], help="default: both")
+    ap.add_argument("--c-repeats", type=int, default=10)
+    ap.add_argument("--py-repeats", type=int, default=3)
+    args = ap.parse_args(argv)
+    res = benchmark(tuple(args.scenario or ("line", "targets")), args.c_repeats, args.py_repeats)
+    print(f"{'scenario':10} {'ticks':>6} {'C median':>10} {'C p99':>9} {'Py median':>10} {'Py p99':>9} {'speed-up':>9}  (ms)")
+    for name, r in res.items():
+        c, p = r["c_ms"], r["python_ms"]
+        print(f"{name:10} {r['ticks']:6d} {c['median']:10.3f} {c['p99']:9.3f} {p['median']:10.3f} {p['p99']:9.3f} "
+              f"{p['median'] / c['median']:8.1f}x")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,555 @@
+"""The Family-of-Modes tick as self-contained C: OSQP code generation plus gather tables.
+
+``generate(out_dir)`` writes a folder that compiles on its own (C99, libm):
+
+* ``osqp/``: OSQP's code generation (its solver sources, copied by OSQP, and one workspace
+  per family, prefixed ``pscg_fom_f<i>_``, embedded mode 2 = vector and matrix updates),
+  set up from the Python :class:`~pushslider_cg.qp.QPTemplate` of each family with the
+  settings of :class:`~pushslider_cg.solvers.osqp_backend.OSQPSolver`;
+* ``pscg_fom_config.h`` / ``pscg_fom_tables.c``: dimensions, buffer layout, defaults and,
+  per family, the index / coefficient arrays of the gathers (``QPTemplate._Aval``,
+  ``_lo``, ``_up``) and the permuted KKT pattern of the polish, as static const tables;
+* ``pscg_fom.{h,c}``, ``pscg_fom_bench.{h,c}``, ``pscg_fom_harness.c`` (hand-written, from
+  ``pushslider_cg/csrc/``) and copies of ``generated/pscg.h``, ``pscg_model.{h,c}``;
+* a ``Makefile`` (``make`` builds ``libpscg_fom.so`` and ``pscg_fom_harness``).
+
+The output folder belongs in the git-ignored build folder (OSQP's sources are
+third-party code): the default is ``build/controller/``.  ``build(out_dir)`` compiles
+it (gcc, no make needed); ``ensure()`` generates and compiles once per configuration.
+
+What is fixed at generation and what stays a run-time input of the C controller:
+the horizon N, the families, the cost weights Q, Q_N, R and the OSQP settings are
+generated in; h, the input bounds, p_y_max, epsilon and the slider vector are run-time
+settings (``pscg_fom_settings``).  The tables are checked here, before anything is
+written, to reproduce ``QPTemplate.update`` exactly for the settings in force and to be
+independent of the run-time settings.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+import numpy as np
+import osqp
+import scipy.sparse as sp
+from scipy.sparse.csgraph import reverse_cuthill_mckee
+
+from . import native
+from .families import paper_families, schedule_label
+from .fom import FOMController
+from .model import NU, NX
+from .params import MPCSettings, SliderParams
+from .solvers.osqp_backend import OSQPSolver
+
+CSRC = Path(__file__).resolve().parent / "csrc"
+HAND_WRITTEN = ("pscg_fom.h", "pscg_fom_internal.h", "pscg_fom.c", "pscg_fom_bench.h", "pscg_fom_bench.c",
+                "pscg_fom_harness.c")
+MODEL_FILES = ("pscg.h", "pscg_model.h", "pscg_model.c")
+LIBRARY = "libpscg_fom.so"
+HARNESS = "pscg_fom_harness"
+TERMS = 3  # terms per bound gather (qp.py: _Builder(z, 3))
+OSQP_INFTY = 1e30  # OSQP's infinity (the Python interface clips l, u to it)
+STRICT = ["-std=c99", "-Wall", "-Wextra", "-Werror"]
+# OSQP's own generated sources trip these (third-party code; everything else is strict).
+OSQP_RELAXED = STRICT + ["-Wno-empty-body", "-Wno-missing-field-initializers", "-Wno-parentheses",
+                         "-Wno-unused-function", "-Wno-unused-parameter"]
+INCLUDES = ["-I.", "-Iosqp", "-Iosqp/inc/public", "-Iosqp/inc/private"]
+
+
+class ControllerBuildError(RuntimeError):
+    """The C controller could not be generated or compiled."""
+
+
+def default_dir() -> Path:
+    return native.build_dir() / "controller"
+
+
+def osqp_settings(settings: MPCSettings) -> dict:
+    """The OSQP settings of the Python runtime (osqp_backend.OSQPSolver with the MPC's eps)."""
+    return dict(OSQPSolver(eps=settings.osqp_eps, polish=settings.osqp_polish).settings)
+
+
+def generation_key(settings: MPCSettings, families: dict) -> dict:
+    """Everything the generated C depends on (the run-time settings excluded)."""
+    src = hashlib.sha256()
+    for name in HAND_WRITTEN:
+        src.update((CSRC / name).read_bytes())
+    src.update(Path(__file__).read_bytes())
+    return {
+        "N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
+        "osqp": osqp_settings(settings), "osqp_version": osqp.__version__,
+        "families": {k: schedule_label(v) for k, v in families.items()},
+        "model_sha256": native.manifest()["model_sha256"], "sources_sha256": src.hexdigest(),
+    }
+
+
+# --------------------------------------------------------------------------- tables
+def _nominal(settings: MPCSettings):
+    """A straight push at a speed within the bounds: the data the workspaces are set up with."""
+    N, h = settings.N, settings.h
+    v = min(max(0.05, settings.v_n_min), settings.v_n_max)
+    Xs = np.zeros((NX, N + 1))
+    Xs[0] = v * h * np.arange(N + 1)
+    Us = np.zeros((NU, N))
+    Us[0] = v
+    return Xs[:, 0].copy(), Xs, Us
+
+
+def _settings_block(settings: MPCSettings) -> np.ndarray:
+    """The values of the buffer's settings block, in the order pscg_fom.c writes them."""
+    lo, hi = settings.u_lower, settings.u_upper
+    return np.array([lo[0], lo[1], hi[0], hi[1], -settings.p_y_max, settings.p_y_max])
+
+
+class _Tables:
+    """The C form of one family's gathers, with h and the bounds taken out."""
+
+    def __init__(self, t, data, settings: MPCSettings):
+        off, N = data.offset, settings.N
+        self.set_off = data.buf.size  # the settings block follows the Python buffer
+        self.buf_n = self.set_off + 6
+        scaled = (off["A"], off["E"])  # A, B, F: multiplied by h in the C buffer
+        if not (off["A"] < off["B"] < off["F"] < off["E"]):
+            raise ControllerBuildError(f"unexpected buffer layout {off}")
+        h = settings.h
+
+        def unscale(c, idx, what):
+            c = c.copy()
+            in_hblock = (idx >= scaled[0]) & (idx < scaled[1])
+            if not np.all(np.isin(c[in_hblock], (-h, h))):
+                raise ControllerBuildError(f"{what}: a coefficient on the A/B/F blocks is not +-h")
+            c[in_hblock] = np.sign(c[in_hblock])
+            return c
+
+        a = t._Aval
+        self.a_c0, self.a_i = a.c0.copy(), a.idx[:, 0].astype(int)
+        self.a_c = unscale(a.c[:, 0], self.a_i, "A")
+        self.bounds = {}
+        rows = range(t.rows_bounds.start, t.rows_bounds.stop)
+        for side, aff in (("l", t._lo), ("u", t._up)):
+            c0, c, idx = aff.c0.copy(), aff.c.copy(), aff.idx.astype(int).copy()
+            for k in range(TERMS):
+                c[:, k] = unscale(c[:, k], idx[:, k], side)
+            lower = side == "l"
+            for i, r in enumerate(rows):  # the bound rows: their c0 becomes a settings term
+                if i < NU * N:
+                    k = i % NU
+                    slot, value = (k if lower else NU + k), (settings.u_lower[k] if lower else settings.u_upper[k])
+                else:
+                    slot, value = (4 if lower else 5), (-settings.p_y_max if lower else settings.p_y_max)
+                free = np.where(c[r] == 0.0)[0]
+                if c0[r] != value or free.size == 0 or free[0] == 0:
+                    raise ControllerBuildError(f"bound row {r}: unexpected gather {c0[r]}, {c[r]}")
+                c0[r], c[r, free[0]], idx[r, free[0]] = 0.0, 1.0, self.set_off + slot
+            c0[np.isneginf(c0)] = -OSQP_INFTY
+            c0[np.isposinf(c0)] = OSQP_INFTY
+            if not np.all(np.isfinite(c0)) or not np.all(np.isfinite(c)):
+                raise ControllerBuildError(f"{side}: non-finite coefficients remain")
+            self.bounds[side] = (c0, c, idx)
+
+    def evaluate(self, cbuf: np.ndarray):
+        """What pscg_fom.c computes from its buffer (same operations, same order)."""
+        Ax = self.a_c * cbuf[self.a_i] + self.a_c0
+        out = {}
+        for side, (c0, c, idx) in self.bounds.items():
+            p = c * cbuf[idx]
+            s = (p[:, 0] + p[:, 2]) + p[:, 1]  # the order of pscg_fom.c (numpy einsum's)
+            out[side] = np.clip(s + c0, -OSQP_INFTY, OSQP_INFTY)
+        return Ax, out["l"], out["u"]
+
+
+def c_buffer(data, settings: MPCSettings) -> np.ndarray:
+    """The C controller's buffer for the Python buffer ``data.buf`` (after ``fill``)."""
+    off = data.offset
+    cbuf = np.concatenate([data.buf, _settings_block(settings)])
+    cbuf[off["A"]:off["E"]] *= settings.h
+    return cbuf
+
+
+def _check_tables(tables: dict, ctrl: FOMController, settings: MPCSettings, rng) -> dict:
+    """The C gathers reproduce QPTemplate.update exactly, on the setup data and on
+    random buffers (every entry of the buffer exercised)."""
+    data = ctrl.data
+    saved = data.buf.copy()
+    stats = {"max_abs_diff": 0.0}
+    try:
+        for trial in range(3):
+            if trial:
+                data.buf[:] = rng.uniform(-1, 1, data.buf.size)
+                data.buf[data.zero] = 0.0
+            for name, t in ctrl.templates.items():
+                t.update(data)
+                Ax, l, u = tables[name].evaluate(c_buffer(data, settings))
+                want_l = np.maximum(t.l, -OSQP_INFTY)
+                want_u = np.minimum(t.u, OSQP_INFTY)
+                # bit-identical with this numpy; a few ulp allowed (einsum's order is numpy's business)
+                for got, want in ((Ax, t.Ax), (l, want_l), (u, want_u)):
+                    if not np.allclose(got, want, rtol=4e-16, atol=4e-16 * max(1.0, np.abs(data.buf).max())):
+                        raise ControllerBuildError(f"{name}: C gathers differ from QPTemplate.update by "
+                                                   f"{np.abs(got - want).max():g}")
+                    stats["max_abs_diff"] = max(stats["max_abs_diff"], float(np.abs(got - want).max()))
+    finally:
+        data.buf[:] = saved
+        for t in ctrl.templates.values():
+            t.update(data)
+    return stats
+
+
+def _kkt_pattern(t):
+    """The full KKT [P + sI, A'; A, -sI] permuted by reverse Cuthill-McKee, upper triangle:
+    (perm, iperm, Kp, Ki, src, lnz) with src as in pscg_fom_internal.h."""
+    n, m = t.nz, t.m
+    P = sp.triu(t.P, format="csc")
+    P.sort_indices()
+    A = t.A()
+    # entry values: the index of their source (+1 so 0 stays "no source")
+    Psrc = sp.csc_matrix((np.arange(P.nnz) + 1.0, P.indices, P.indptr), shape=(n, n))
+    Psrc = (Psrc + sp.triu(Psrc, 1).T).tocsc()  # symmetric: any permutation keeps one copy in the triangle
+    Asrc = sp.csc_matrix((np.arange(A.nnz) + 1.0 + 1_000_000, A.indices, A.indptr), shape=(m, n))
+    full = sp.bmat([[Psrc, Asrc.T], [Asrc, None]], format="csc")
+    diag = sp.diags(np.full(n + m, 0.5), format="csc")  # keeps every diagonal in the pattern
+    graph = (full + full.T + diag).tocsr()
+    perm = reverse_cuthill_mckee(graph, symmetric_mode=True).astype(int)
+    iperm = np.empty_like(perm)
+    iperm[perm] = np.arange(n + m)
+    # upper triangle of the permuted matrix, sources carried along
+    K = sp.triu(sp.csc_matrix(full + diag)[perm][:, perm], format="csc")
+    K.sort_indices()
+    src = np.empty(K.nnz, dtype=int)
+    for col in range(n + m):
+        for e in range(K.indptr[col], K.indptr[col + 1]):
+            v = K.data[e]
+            if K.indices[e] == col:
+                v -= 0.5
+            src[e] = int(round(v)) - 1 if v > 0.25 else -1
+    return perm, iperm, K.indptr.astype(int), K.indices.astype(int), src, _etree_count(K.indptr, K.indices)
+
+
+def _etree_count(Ap, Ai) -> int:
+    """QDLDL_etree's total count of L's nonzeros for an upper-triangular CSC pattern."""
+    n = len(Ap) - 1
+    work, lnz, etree = np.zeros(n, int), np.zeros(n, int), -np.ones(n, int)
+    for j in range(n):
+        work[j] = j
+        for p in range(Ap[j], Ap[j + 1]):
+            i = Ai[p]
+            while work[i] != j:
+                if etree[i] == -1:
+                    etree[i] = j
+                lnz[i] += 1
+                work[i] = j
+                i = etree[i]
+    return int(lnz.sum())
+
+
+# --------------------------------------------------------------------------- C text
+def _fmt(values, kind: str, per_line: int) -> str:
+    if kind == "double":
+        items = [repr(float(v)) for v in values]
+    else:
+        items = [str(int(v)) for v in values]
+    if not items:
+        items = ["0"]
+    lines = [", ".join(items[i:i + per_line]) for i in range(0, len(items), per_line)]
+    return "{\n  " + ",\n  ".join(lines) + "\n}"
+
+
+def _array(ctype: str, name: str, values, per_line: int = 8) -> str:
+    kind = "double" if ctype == "double" else "int"
+    n = max(len(values), 1)
+    return f"static const {ctype} {name}[{n}] = {_fmt(values, kind, per_line)};\n"
+
+
+def _config_header(settings, slider, families, dims, osqp_set, key) -> str:
+    N = settings.N
+    batch = f"pscg_linearize_n{N}" in native.manifest()["functions"]
+    lin = f"pscg_linearize_n{N}" if batch else "pscg_linearize"
+    names = ", ".join(f"{k} = {schedule_label(v)}" for k, v in families.items())
+    d = dims
+    lines = [
+        "/* pscg_fom_config.h: generated by pushslider_cg.controller_codegen -- do not edit.",
+        f" * OSQP {osqp.__version__}; model sha256 {key['model_sha256']}",
+        f" * Families ({len(families)}): {names}",
+        " * Fixed at generation: the horizon, the families, the cost weights",
+        f" *   Q = {list(settings.Q)}, Q_N = {list(settings.Q_N)}, R = {list(settings.R)},",
+        f" *   and the OSQP settings eps_abs = eps_rel = {osqp_set['eps_abs']:g}, max_iter = {osqp_set['max_iter']},",
+        f" *   polishing = {int(osqp_set['polishing'])}, warm starting = {int(osqp_set['warm_starting'])}.",
+        " * Run-time settings (pscg_fom_settings) default to the values below. */",
+        "#ifndef PSCG_FOM_CONFIG_H",
+        "#define PSCG_FOM_CONFIG_H",
+        "",
+        f"#define PSCG_FOM_N {N}                 /* horizon */",
+        f"#define PSCG_FOM_NZ {d['nz']}               /* QP variables: x_bar_1..N, u_bar_0..N-1 */",
+        f"#define PSCG_FOM_NFAM {len(families)}",
+        f"#define PSCG_FOM_TERMS {TERMS}",
+        f"#define PSCG_FOM_M_MAX {d['m_max']}",
+        f"#define PSCG_FOM_NNZA_MAX {d['nnza_max']}",
+        f"#define PSCG_FOM_KKT_MAX {d['nz'] + d['m_max']}",
+        f"#define PSCG_FOM_KKTNZ_MAX {d['kktnz_max']}",
+        f"#define PSCG_FOM_LNZ_MAX {d['lnz_max']}",
+        "",
+        "/* The data buffer (qp.py HorizonData, then the settings block of pscg_fom.c). */",
+    ]
+    for k, v in d["offset"].items():
+        lines.append(f"#define PSCG_FOM_OFF_{k.upper()} {v}")
+    lines += [
+        f"#define PSCG_FOM_OFF_SET {d['set_off']}",
+        f"#define PSCG_FOM_BUF_N {d['buf_n']}",
+        "",
+        f"#define PSCG_FOM_LIN_BATCH {int(batch)}",
+        f"#define PSCG_FOM_LINEARIZE {lin}",
+        f"#define PSCG_FOM_LIN_SZ_ARG {lin.upper()}_SZ_ARG",
+        f"#define PSCG_FOM_LIN_SZ_RES {lin.upper()}_SZ_RES",
+        f"#define PSCG_FOM_LIN_SZ_W {lin.upper()}_SZ_W",
+        "",
+        "#define PSCG_FOM_INT int  /* OSQPInt / QDLDL_int of the generated OSQP (checked in pscg_fom.c) */",
+        "#define PSCG_FOM_BOOL int /* QDLDL_bool */",
+        f"#define PSCG_FOM_INFTY {OSQP_INFTY!r}",
+        f"#define PSCG_FOM_OSQP_RHO {float(osqp_set.get('rho', 0.1))!r}",
+        f"#define PSCG_FOM_OSQP_EPS {float(osqp_set['eps_abs'])!r}",
+        f"#define PSCG_FOM_POLISHING {int(bool(osqp_set['polishing']))}",
+        "",
+        f"#define PSCG_FOM_DEFAULT_H {settings.h!r}",
+        f"#define PSCG_FOM_DEFAULT_V_N_MIN {settings.v_n_min!r}",
+        f"#define PSCG_FOM_DEFAULT_V_N_MAX {settings.v_n_max!r}",
+        f"#define PSCG_FOM_DEFAULT_V_T_MAX {settings.v_t_max!r}",
+        f"#define PSCG_FOM_DEFAULT_P_Y_MAX {settings.p_y_max!r}",
+        f"#define PSCG_FOM_DEFAULT_EPSILON {settings.epsilon!r}",
+        "#define PSCG_FOM_DEFAULT_SLIDER {" + ", ".join(repr(float(v)) for v in slider.vector()) + "}",
+        "",
+        "#endif /* PSCG_FOM_CONFIG_H */",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def _tables_source(families, tables, kkts, templates, key) -> str:
+    out = [
+        "/* pscg_fom_tables.c: generated by pushslider_cg.controller_codegen -- do not edit.",
+        " * The gathers of each family's QP (qp.py QPTemplate, with h and the bounds as buffer",
+        " * terms) and the permuted KKT pattern of its polish. */",
+        '#include "pscg_fom_internal.h"',
+    ]
+    out += [f'#include "pscg_fom_f{i}_workspace.h"' for i in range(len(families))]
+    out.append("")
+    entries = []
+    for i, (name, sched) in enumerate(families.items()):
+        tb, (perm, iperm, Kp, Ki, src, _), t = tables[name], kkts[name], templates[name]
+        p = f"f{i}_"
+        out.append(f"/* {name}: {schedule_label(sched)}; m = {t.m}, nnz(A) = {len(tb.a_c0)} */")
+        out.append(_array("double", p + "a_c0", tb.a_c0))
+        out.append(_array("double", p + "a_c", tb.a_c))
+        out.append(_array("int", p + "a_i", tb.a_i, 12))
+        for side in ("l", "u"):
+            c0, c, idx = tb.bounds[side]
+            out.append(_array("double", f"{p}{side}_c0", c0))
+            out.append(_array("double", f"{p}{side}_c", c.reshape(-1), 9))
+            out.append(_array("int", f"{p}{side}_i", idx.reshape(-1), 12))
+        out.append(_array("int", p + "k_p", Kp, 12))
+        out.append(_array("int", p + "k_i", Ki, 12))
+        out.append(_array("int", p + "k_src", src, 12))
+        out.append(_array("int", p + "perm", perm, 12))
+        out.append(_array("int", p + "iperm", iperm, 12))
+        entries.append(
+            f'  {{"{name}", "{schedule_label(sched)}", {t.m}, {len(tb.a_c0)}, {p}a_c0, {p}a_c, {p}a_i,\n'
+            f"   {p}l_c0, {p}l_c, {p}u_c0, {p}u_c, {p}l_i, {p}u_i,\n"
+            f"   {len(perm)}, {len(Ki)}, {p}k_p, {p}k_i, {p}k_src, {p}perm, {p}iperm, &pscg_fom_f{i}_solver}}")
+    out.append("const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM] = {\n" + ",\n".join(entries) + "\n};\n")
+    return "\n".join(out)
+
+
+def _makefile() -> str:
+    return f"""# Generated by pushslider_cg.controller_codegen: the C Family-of-Modes controller.
+#   make            libpscg_fom.so (the controller, for bindings) and pscg_fom_harness
+#   make CC=clang   any C99 compiler; -std=c99 -Wall -Wextra -Werror always apply
+# OSQP's generated sources (osqp/) get the same flags minus the warnings they trip.
+CC ?= cc
+CFLAGS ?= -O2 -g
+STRICT := {' '.join(STRICT)}
+OSQP_FLAGS := {' '.join(OSQP_RELAXED)}
+INC := {' '.join(INCLUDES)}
+OSQP_SRC := $(wildcard osqp/src/*.c) $(wildcard osqp/pscg_fom_f*_workspace.c)
+OWN_SRC := pscg_model.c pscg_fom.c pscg_fom_tables.c pscg_fom_bench.c
+OBJ := $(patsubst %.c,obj/%.o,$(notdir $(OSQP_SRC) $(OWN_SRC)))
+vpath %.c . osqp osqp/src
+
+all: {LIBRARY} {HARNESS}
+
+obj/%.o: %.c pscg_fom_config.h | obj
+	$(CC) $(if $(filter $(notdir $(OSQP_SRC)),$(notdir $<)),$(OSQP_FLAGS),$(STRICT)) $(CFLAGS) -fPIC -fvisibility=hidden -DPSCG_FOM_SHARED $(INC) -c $< -o $@
+
+obj:
+	mkdir -p obj
+
+{LIBRARY}: $(OBJ)
+	$(CC) -shared $(CFLAGS) $^ -o $@ -lm
+
+{HARNESS}: pscg_fom_harness.c $(OBJ)
+	$(CC) $(STRICT) $(CFLAGS) $(INC) $^ -o $@ -lm
+
+clean:
+	rm -rf obj {LIBRARY} {HARNESS}
+
+.PHONY: all clean
+"""
+
+
+# --------------------------------------------------------------------------- generate
+def generate(out_dir: Path | None = None, slider: SliderParams | None = None, settings: MPCSettings | None = None,
+             families: dict | None = None) -> dict:
+    """Write the controller's sources into out_dir (default build/controller/); returns
+    the generation record (also written as controller.json)."""
+    slider, settings = slider or SliderParams(), settings or MPCSettings()
+    out = Path(out_dir or default_dir())
+    ctrl = FOMController(slider, settings, families)
+    families = ctrl.families
+    key = generation_key(settings, families)
+    x0, Xs, Us = _nominal(settings)
+    ctrl.prepare(x0, Xs, Us)
+    rng = np.random.default_rng(0)
+    tables = {k: _Tables(t, ctrl.data, settings) for k, t in ctrl.templates.items()}
+    check = _check_tables(tables, ctrl, settings, rng)
+    # The tables must not depend on the run-time settings: rebuild them for other values.
+    other = settings.with_(h=settings.h * 0.7, v_n_min=0.3 * settings.v_n_max, v_n_max=settings.v_n_max * 1.3,
+                           v_t_max=settings.v_t_max * 0.6, p_y_max=settings.p_y_max * 0.8)
+    ctrl2 = FOMController(slider, other, families)
+    ctrl2.prepare(*_nominal(other))
+    for k, t in ctrl2.templates.items():
+        tb = _Tables(t, ctrl2.data, other)
+        same = np.array_equal(tb.a_c, tables[k].a_c) and np.array_equal(tb.a_c0, tables[k].a_c0) and all(
+            np.array_equal(x, y) for s in "lu" for x, y in zip(tb.bounds[s], tables[k].bounds[s]))
+        if not same:
+            raise ControllerBuildError(f"{k}: the gather tables depend on a run-time setting")
+
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=".controller-", dir=out.parent))
+    try:
+        osqp_dir = tmp / "osqp"
+        oset = osqp_settings(settings)
+        kkts, dims = {}, {"nz": ctrl.templates[next(iter(families))].nz}
+        for i, (name, t) in enumerate(ctrl.templates.items()):
+            solver = osqp.OSQP()
+            solver.setup(P=t.P, q=t.q, A=t.A(), l=t.l, u=t.u, **oset)
+            solver.codegen(str(osqp_dir), parameters="matrices", prefix=f"pscg_fom_f{i}_", extension_name=None,
+                           force_rewrite=True)
+            kkts[name] = _kkt_pattern(t)
+            _check_workspace(osqp_dir / f"pscg_fom_f{i}_workspace.c", t)
+        for junk in ("emosqp.c", "Makefile", "CMakeLists.txt"):
+            (osqp_dir / junk).unlink(missing_ok=True)
+        dims.update(
+            m_max=max(t.m for t in ctrl.templates.values()),
+            nnza_max=max(len(t.Ax) for t in ctrl.templates.values()),
+            kktnz_max=max(len(k[3]) for k in kkts.values()),
+            lnz_max=max(k[5] for k in kkts.values()),
+            offset=dict(ctrl.data.offset), set_off=ctrl.data.buf.size, buf_n=ctrl.data.buf.size + 6)
+        (tmp / "pscg_fom_config.h").write_text(_config_header(settings, slider, families, dims, oset, key))
+        (tmp / "pscg_fom_tables.c").write_text(_tables_source(families, tables, kkts, ctrl.templates, key))
+        for name in HAND_WRITTEN:
+            shutil.copy2(CSRC / name, tmp / name)
+        gen = native.generated_dir()
+        for name in MODEL_FILES:
+            shutil.copy2(gen / name, tmp / name)
+        (tmp / "Makefile").write_text(_makefile())
+        record = {"key": key, "families": list(families), "gather_check": check, "dims": {k: v for k, v in dims.items() if k != "offset"},
+                  "runtime_defaults": {"h": settings.h, "v_n_min": settings.v_n_min, "v_n_max": settings.v_n_max,
+                                       "v_t_max": settings.v_t_max, "p_y_max": settings.p_y_max,
+                                       "epsilon": settings.epsilon, "slider": slider.vector().tolist()}}
+        (tmp / "controller.json").write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
+        if out.exists():
+            shutil.rmtree(out)
+        out.parent.mkdir(parents=True, exist_ok=True)
+        os.replace(tmp, out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return record
+
+
+def _check_workspace(path: Path, t) -> None:
+    """The generated workspace holds A in the template's pattern (the updates rely on it)."""
+    text = path.read_text()
+    prefix = path.name[: -len("workspace.c")]
+    P = sp.triu(t.P, format="csc")
+    P.sort_indices()
+    for arr, want in ((f"{prefix}data_A_csc_i", t.A_indices), (f"{prefix}data_A_csc_p", t.A_indptr),
+                      (f"{prefix}data_P_csc_i", P.indices), (f"{prefix}data_P_csc_p", P.indptr)):
+        start = text.index(arr + "[")
+        body = text[text.index("{", start) + 1: text.index("}", start)]
+        got = np.array([int(v) for v in body.replace("\n", " ").split(",") if v.strip()])
+        if not np.array_equal(got, want):
+            raise ControllerBuildError(f"{path.name}: {arr} differs from the QP template's pattern")
+
+
+# --------------------------------------------------------------------------- compile
+def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = True) -> dict:
+    """Compile out_dir into libpscg_fom.so (and the harness); returns their paths."""
+    out = Path(out_dir or default_dir())
+    cc = cc or native.find_compiler()
+    objdir = out / "obj"
+    objdir.mkdir(exist_ok=True)
+    osqp_src = sorted((out / "osqp" / "src").glob("*.c")) + sorted((out / "osqp").glob("pscg_fom_f*_workspace.c"))
+    own = [out / n for n in ("pscg_model.c", "pscg_fom.c", "pscg_fom_tables.c", "pscg_fom_bench.c")]
+    cflags = ["-O2", "-fPIC", "-fvisibility=hidden", "-DPSCG_FOM_SHARED"]
+
+    def compile_one(src: Path):
+        flags = OSQP_RELAXED if src in osqp_src else STRICT
+        obj = objdir / (src.stem + ".o")
+        cmd = [cc, *flags, *cflags, *INCLUDES, "-c", str(src), "-o", str(obj)]
+        proc = subprocess.run(cmd, capture_output=True, text=True, cwd=out)
+        if proc.returncode != 0:
+            raise ControllerBuildError(f"compiling {src.name} failed ({' '.join(cmd)}):\n{proc.stderr}")
+        return obj
+
+    with ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as ex:
+        objs = list(ex.map(compile_one, osqp_src + own))
+    lib = out / LIBRARY
+    tmp = out / (LIBRARY + ".tmp")
+    _run([cc, "-shared", "-O2", *map(str, objs), "-o", str(tmp), "-lm"], out)
+    os.replace(tmp, lib)
+    paths = {"library": lib}
+    if harness:
+        exe = out / HARNESS
+        _run([cc, *STRICT, "-O2", "-g", *INCLUDES, "pscg_fom_harness.c", *map(str, objs), "-o", str(exe), "-lm"], out)
+        paths["harness"] = exe
+    (out / "build.stamp").write_text(json.dumps(generation_key_of(out), sort_keys=True))
+    return paths
+
+
+def generation_key_of(out: Path) -> dict:
+    return json.loads((out / "controller.json").read_text())["key"]
+
+
+def _run(cmd, cwd):
+    proc = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd)
+    if proc.returncode != 0:
+        raise ControllerBuildError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
+
+
+def is_current(out: Path, settings: MPCSettings, families: dict) -> bool:
+    stamp = out / "build.stamp"
+    if not stamp.exists() or not (out / LIBRARY).exists() or not (out / HARNESS).exists():
+        return False
+    want = json.loads(json.dumps(generation_key(settings, families), sort_keys=True))
+    return json.loads(stamp.read_text()) == want
+
+
+def ensure(slider: SliderParams | None = None, settings: MPCSettings | None = None, families: dict | None = None,
+           out_dir: Path | None = None) -> Path:
+    """The folder of a compiled controller for these generation-time settings (generated
+    and compiled when missing or out of date).  The run-time settings do not matter here."""
+    settings = settings or MPCSettings()
+    fam = dict(families or paper_families(settings.N))
+    out = Path(out_dir or default_dir())
+    if not is_current(out, settings, fam):
+        generate(out, slider, settings, fam)
+        build(out)
+    return out
+
+
+__all__ = ["generate", "build", "ensure", "default_dir", "ControllerBuildError", "osqp_settings", "c_buffer"]

@@ -1,0 +1,457 @@
+/* pscg_fom.c: the Family-of-Modes MPC tick (see pscg_fom.h).
+ *
+ * Mirrors pushslider_cg/fom.py + qp.py + solvers/osqp_backend.py step by step:
+ *   1. HorizonData.fill: the horizon linearisation at x0 (step 0) and the nominal (steps
+ *      1..N-1), written into the data buffer, and the nominal's offsets;
+ *   2. QPTemplate.update: A's nonzeros and l, u as affine gathers of the buffer;
+ *   3. OSQPSolver.update + solve: osqp_update_data_vec(l, u), osqp_update_data_mat(A),
+ *      osqp_solve, then the solution polishing of OSQP's desktop build (polish.c), which
+ *      OSQP's embedded code leaves out: same active-set guess, same reduced KKT system
+ *      [P + delta I, Ared'; Ared, -delta I], same iterative refinement, same acceptance
+ *      test, same write-back into the iterates (it changes the next warm start);
+ *   4. FOMController.control: the solved family of lowest cost, the plan clipped to the
+ *      input bounds, or the fallback.
+ *
+ * The settings h, bounds and p_y_max are not baked into the tables: the linearisation
+ * blocks A, B, F are multiplied by h in the buffer (the tables carry -1 / +1 where
+ * qp.py has -h / +h; the products are bit-identical), and the bounds sit in a settings
+ * block at the end of the buffer.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "pscg_fom_internal.h"
+/* OSQP private headers: the workspace layout (scaled data, iterates, scaling) for the
+ * polish, and QDLDL for its factorisation.  Same OSQP version as the workspaces. */
+#include "algebra_impl.h"
+#include "qdldl.h"
+#include "types.h"
+
+/* The struct in pscg_fom.h spells OSQP's integer types without including OSQP. */
+typedef char pscg_fom_check_int[(sizeof(QDLDL_int) == sizeof(PSCG_FOM_INT)) ? 1 : -1];
+typedef char pscg_fom_check_bool[(sizeof(QDLDL_bool) == sizeof(PSCG_FOM_BOOL)) ? 1 : -1];
+typedef char pscg_fom_check_float[(sizeof(OSQPFloat) == sizeof(double)) ? 1 : -1];
+
+#define N PSCG_FOM_N
+#define NZ PSCG_FOM_NZ
+#define NX PSCG_NX
+#define NU PSCG_NU
+#define T PSCG_FOM_TERMS
+
+/* The one struct that may use the (global) OSQP workspaces.  Written by init only. */
+static const pscg_fom *pscg_fom_owner = NULL;
+
+void pscg_fom_default_settings(pscg_fom_settings *s) {
+  static const double slider[PSCG_NSLIDER] = PSCG_FOM_DEFAULT_SLIDER;
+  int i;
+  if (!s) return;
+  s->h = PSCG_FOM_DEFAULT_H;
+  s->v_n_min = PSCG_FOM_DEFAULT_V_N_MIN;
+  s->v_n_max = PSCG_FOM_DEFAULT_V_N_MAX;
+  s->v_t_max = PSCG_FOM_DEFAULT_V_T_MAX;
+  s->p_y_max = PSCG_FOM_DEFAULT_P_Y_MAX;
+  s->epsilon = PSCG_FOM_DEFAULT_EPSILON;
+  for (i = 0; i < PSCG_NSLIDER; ++i) s->slider[i] = slider[i];
+}
+
+
+static int settings_ok(const pscg_fom_settings *s) {
+  int i;
+  if (!isfinite(s->h) || !(s->h > 0)) return 0;
+  if (!isfinite(s->v_n_min) || !isfinite(s->v_n_max) || !(s->v_n_min >= 0) || !(s->v_n_max > 0) ||
+      s->v_n_min > s->v_n_max)
+    return 0;
+  if (!isfinite(s->v_t_max) || !(s->v_t_max > 0)) return 0;
+  if (!isfinite(s->p_y_max) || !(s->p_y_max > 0)) return 0;
+  if (!isfinite(s->epsilon) || !(s->epsilon >= 0)) return 0;
+  for (i = 0; i < PSCG_NSLIDER; ++i)
+    if (!isfinite(s->slider[i]) || !(s->slider[i] > 0)) return 0;
+  return 1;
+}
+
+int pscg_fom_set_settings(pscg_fom *c, const pscg_fom_settings *s) {
+  if (!c || !s) return PSCG_FOM_EARG;
+  if (!settings_ok(s)) return PSCG_FOM_ESETTINGS;
+  c->settings = *s;
+  return PSCG_FOM_OK;
+}
+
+int pscg_fom_init(pscg_fom *c, const pscg_fom_settings *s) {
+  pscg_fom_settings d;
+  int f;
+  if (!c) return PSCG_FOM_EARG;
+  if (!s) {
+    pscg_fom_default_settings(&d);
+    s = &d;
+  }
+  if (!settings_ok(s)) return PSCG_FOM_ESETTINGS;
+  memset(c, 0, sizeof *c);
+  c->settings = *s;
+  /* As after osqp_setup: iterates at zero, rho at its initial value (re-factorises). */
+  for (f = 0; f < PSCG_FOM_NFAM; ++f) {
+    OSQPSolver *sv = pscg_fom_families[f].solver;
+    osqp_cold_start(sv);
+    if (osqp_update_rho(sv, PSCG_FOM_OSQP_RHO) != 0) return PSCG_FOM_EOSQP;
+  }
+  pscg_fom_owner = c;
+  return PSCG_FOM_OK;
+}
+
+/* ---------------------------------------------------------------- 1. the data buffer */
+static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *Us) {
+  const pscg_fom_settings *s = &c->settings;
+  double *b = c->buf;
+  const double *arg[PSCG_FOM_LIN_SZ_ARG];
+  double *res[PSCG_FOM_LIN_SZ_RES];
+  int n, i;
+  for (i = 0; i < NX; ++i) c->X[i] = x0[i];
+  for (i = NX; i < NX * N; ++i) c->X[i] = Xs[i];
+  for (i = 0; i < NU * N; ++i) c->U[i] = Us[i];
+#if PSCG_FOM_LIN_BATCH
+  arg[0] = c->X;
+  arg[1] = c->U;
+  arg[2] = s->slider;
+  arg[3] = &s->epsilon;
+  res[0] = b + PSCG_FOM_OFF_A;
+  res[1] = b + PSCG_FOM_OFF_B;
+  res[2] = b + PSCG_FOM_OFF_F;
+  res[3] = b + PSCG_FOM_OFF_E;
+  res[4] = b + PSCG_FOM_OFF_D;
+  res[5] = b + PSCG_FOM_OFF_G;
+  if (PSCG_FOM_LINEARIZE(arg, res, NULL, c->w, 0) != 0) return PSCG_FOM_EMODEL;
+  (void)n;
+#else
+  for (n = 0; n < N; ++n) { /* the per-step function, column block n of each output */
+    arg[0] = c->X + NX * n;
+    arg[1] = c->U + NU * n;
+    arg[2] = s->slider;
+    arg[3] = &s->epsilon;
+    res[0] = b + PSCG_FOM_OFF_A + NX * NX * PSCG_NMODES * n;
+    res[1] = b + PSCG_FOM_OFF_B + NX * NU * PSCG_NMODES * n;
+    res[2] = b + PSCG_FOM_OFF_F + NX * PSCG_NMODES * n;
+    res[3] = b + PSCG_FOM_OFF_E + PSCG_NCONE * NX * n;
+    res[4] = b + PSCG_FOM_OFF_D + PSCG_NCONE * NU * n;
+    res[5] = b + PSCG_FOM_OFF_G + PSCG_NCONE * n;
+    if (PSCG_FOM_LINEARIZE(arg, res, NULL, c->w, 0) != 0) return PSCG_FOM_EMODEL;
+  }
+#endif
+  for (i = PSCG_FOM_OFF_A; i < PSCG_FOM_OFF_E; ++i) b[i] *= s->h; /* A, B, F blocks times h */
+  for (i = 0; i < NX; ++i) b[PSCG_FOM_OFF_XBAR0 + i] = x0[i] - Xs[i];
+  for (n = 0; n < N; ++n)
+    for (i = 0; i < NX; ++i) b[PSCG_FOM_OFF_DXS + NX * n + i] = Xs[NX * (n + 1) + i] - Xs[NX * n + i];
+  for (i = 0; i < NU * N; ++i) b[PSCG_FOM_OFF_US + i] = Us[i];
+  for (n = 0; n < N; ++n) b[PSCG_FOM_OFF_PYS + n] = Xs[NX * (n + 1) + 3];
+  b[PSCG_FOM_OFF_ZERO] = 0.0;
+  b[PSCG_FOM_OFF_SET + 0] = s->v_n_min; /* lower input bounds */
+  b[PSCG_FOM_OFF_SET + 1] = -s->v_t_max;
+  b[PSCG_FOM_OFF_SET + 2] = s->v_n_max; /* upper input bounds */
+  b[PSCG_FOM_OFF_SET + 3] = s->v_t_max;
+  b[PSCG_FOM_OFF_SET + 4] = -s->p_y_max;
+  b[PSCG_FOM_OFF_SET + 5] = s->p_y_max;
+  return PSCG_FOM_OK;
+}
+
+/* ---------------------------------------------------------------- 2. the gathers */
+static double clip_inf(double v) {
+  return v < -PSCG_FOM_INFTY ? -PSCG_FOM_INFTY : (v > PSCG_FOM_INFTY ? PSCG_FOM_INFTY : v);
+}
+
+static void gather(pscg_fom *c, const pscg_fom_family *F) {
+  const double *b = c->buf;
+  int j, k;
+  for (j = 0; j < F->nnz_a; ++j) c->Ax[j] = F->a_c[j] * b[F->a_i[j]] + F->a_c0[j];
+  for (j = 0; j < F->m; ++j) {
+    const double *lc = F->l_c + T * j, *uc = F->u_c + T * j;
+    const int *li = F->l_i + T * j, *ui = F->u_i + T * j;
+    double lo, up;
+#if PSCG_FOM_TERMS == 3
+    /* the order numpy's einsum sums three products in (even, then odd terms): the bounds
+     * come out bit-identical to qp.py's */
+    lo = (lc[0] * b[li[0]] + lc[2] * b[li[2]]) + lc[1] * b[li[1]];
+    up = (uc[0] * b[ui[0]] + uc[2] * b[ui[2]]) + uc[1] * b[ui[1]];
+    (void)k;
+#else
+    lo = up = 0.0;
+    for (k = 0; k < T; ++k) {
+      lo += lc[k] * b[li[k]];
+      up += uc[k] * b[ui[k]];
+    }
+#endif
+    c->l[j] = clip_inf(lo + F->l_c0[j]);
+    c->u[j] = clip_inf(up + F->u_c0[j]);
+  }
+}
+
+/* ---------------------------------------------------------------- 3b. the polish */
+/* y = M x for an OSQP CSC matrix (upper triangle when sym) */
+static void csc_mv(const OSQPCscMatrix *M, int sym, const double *x, double *y, int ny) {
+  int j, p;
+  for (j = 0; j < ny; ++j) y[j] = 0.0;
+  for (j = 0; j < M->n; ++j)
+    for (p = M->p[j]; p < M->p[j + 1]; ++p) {
+      int i = M->i[p];
+      y[i] += M->x[p] * x[j];
+      if (sym && i != j) y[j] += M->x[p] * x[i];
+    }
+}
+
+/* y = M' x */
+static void csc_mtv(const OSQPCscMatrix *M, const double *x, double *y) {
+  int j, p;
+  for (j = 0; j < M->n; ++j) {
+    double s = 0.0;
+    for (p = M->p[j]; p < M->p[j + 1]; ++p) s += M->x[p] * x[M->i[p]];
+    y[j] = s;
+  }
+}
+
+/* Solve the factorised reduced system in place (b in unpermuted reduced order). */
+static void kkt_solve(pscg_fom *c, int nk, double *b) {
+  int i;
+  for (i = 0; i < nk; ++i) c->perm_tmp[c->rpos[i]] = b[i];
+  QDLDL_solve(nk, c->Lp, c->Li, c->Lx, c->Dinv, c->perm_tmp);
+  for (i = 0; i < nk; ++i) b[i] = c->perm_tmp[c->rpos[i]];
+}
+
+/* OSQP's polish() on the scaled problem of solver s.  On success the polished (x, z, y)
+ * replace the iterates, info->obj_val / prim_res / dual_res and the solution, as in
+ * OSQP.  Returns PSCG_FOM_POLISH_*. */
+static int polish(pscg_fom *c, const pscg_fom_family *F, OSQPSolver *s) {
+  OSQPWorkspace *w = s->work;
+  OSQPInfo *info = s->info;
+  const OSQPSettings *st = s->settings;
+  const OSQPCscMatrix *P = w->data->P->csc, *A = w->data->A->csc;
+  const double *q = w->data->q->values, *l = w->data->l->values, *u = w->data->u->values;
+  const double *z = w->z->values, *y = w->y->values;
+  const double sigma = st->sigma; /* OSQP regularises the polish KKT with sigma (= delta) */
+  const int n = NZ, m = F->m, nfull = F->nk;
+  int j, p, e, nk, mred = 0, nnz = 0, it;
+  double prim_res, dual_res, obj, quad = 0.0, lin = 0.0;
+  int scale_back = st->scaling && !st->scaled_termination;
+
+  /* active set guess (polish.c form_Ared): -1 lower or equality, +1 upper, 0 free */
+  for (j = 0; j < m; ++j) {
+    if ((z[j] - l[j] < -y[j]) || (l[j] == u[j])) c->active[j] = -1;
+    else if (u[j] - z[j] < y[j]) c->active[j] = 1;
+    else c->active[j] = 0;
+    c->red[j] = c->active[j] ? mred++ : -1;
+  }
+  if (mred == 0) return PSCG_FOM_POLISH_NOT_PERFORMED;
+  nk = n + mred;
+
+  /* the reduced KKT: the principal submatrix of the permuted full KKT on the kept indices */
+  for (p = 0, j = 0; p < nfull; ++p) {
+    int k = F->perm[p];
+    c->newpos[p] = (k < n || c->red[k - n] >= 0) ? j++ : -1;
+  }
+  for (p = 0; p < nfull; ++p) {
+    int col = c->newpos[p];
+    if (col < 0) continue;
+    c->Kp[col] = nnz;
+    for (e = F->k_p[p]; e < F->k_p[p + 1]; ++e) {
+      int r = c->newpos[F->k_i[e]], src = F->k_src[e];
+      double v;
+      if (r < 0) continue;
+      v = src < 0 ? 0.0 : (src < PSCG_FOM_SRC_A ? P->x[src] : A->x[src - PSCG_FOM_SRC_A]);
+      if (F->k_i[e] == p) v += F->perm[p] < n ? sigma : -sigma;
+      c->Ki[nnz] = r;
+      c->Kx[nnz] = v;
+      nnz++;
+    }
+  }
+  c->Kp[nk] = nnz;
+  for (j = 0; j < n; ++j) c->rpos[j] = c->newpos[F->iperm[j]];
+  for (j = 0; j < m; ++j)
+    if (c->red[j] >= 0) c->rpos[n + c->red[j]] = c->newpos[F->iperm[n + j]];
+
+  {
+    QDLDL_int sum = QDLDL_etree(nk, c->Kp, c->Ki, c->iwork, c->Lnz, c->etree);
+    if (sum < 0 || sum > PSCG_FOM_LNZ_MAX) return PSCG_FOM_POLISH_FAILED;
+    if (QDLDL_factor(nk, c->Kp, c->Ki, c->Kx, c->Lp, c->Li, c->Lx, c->D, c->Dinv, c->Lnz, c->etree, c->bwork,
+                     c->iwork, c->fwork) < 0)
+      return PSCG_FOM_POLISH_FAILED;
+  }
+
+  /* rhs_red = [-q; l or u of the active rows]; solve, then refine against the unregularised K */
+  for (j = 0; j < n; ++j) c->rhs[j] = -q[j];
+  for (j = 0; j < m; ++j)
+    if (c->red[j] >= 0) c->rhs[n + c->red[j]] = c->active[j] < 0 ? l[j] : u[j];
+  for (j = 0; j < nk; ++j) c->sol[j] = c->rhs[j];
+  kkt_solve(c, nk, c->sol);
+  for (it = 0; it < st->polish_refine_iter; ++it) {
+    /* dsol = rhs - K sol, K = [P, Ared'; Ared, 0] */
+    csc_mv(P, 1, c->sol, c->vn, n);
+    for (j = 0; j < m; ++j) c->vm[j] = c->red[j] >= 0 ? c->sol[n + c->red[j]] : 0.0;
+    for (j = 0; j < n; ++j) c->dsol[j] = c->rhs[j] - c->vn[j];
+    for (j = 0; j < n; ++j)
+      for (p = A->p[j]; p < A->p[j + 1]; ++p) c->dsol[j] -= A->x[p] * c->vm[A->i[p]];
+    csc_mv(A, 0, c->sol, c->vm, m);
+    for (j = 0; j < m; ++j)
+      if (c->red[j] >= 0) c->dsol[n + c->red[j]] = c->rhs[n + c->red[j]] - c->vm[j];
+    kkt_solve(c, nk, c->dsol);
+    for (j = 0; j < nk; ++j) c->sol[j] += c->dsol[j];
+  }
+
+  /* polished (x, z, y); then y <- y + z, z <- proj[l, u](y), y <- y - z */
+  for (j = 0; j < n; ++j) c->xs[j] = c->sol[j];
+  csc_mv(A, 0, c->xs, c->zs, m);
+  for (j = 0; j < m; ++j) {
+    double yy = (c->red[j] >= 0 ? c->sol[n + c->red[j]] : 0.0) + c->zs[j];
+    c->zs[j] = yy < l[j] ? l[j] : (yy > u[j] ? u[j] : yy);
+    c->ys[j] = yy - c->zs[j];
+  }
+
+  /* residuals and objective at the polished point (auxil.c update_info, polishing = 1) */
+  csc_mv(A, 0, c->xs, c->vm, m);
+  prim_res = 0.0;
+  for (j = 0; j < m; ++j) {
+    double r = c->vm[j] - c->zs[j];
+    if (scale_back) r *= w->scaling->Einv->values[j];
+    if (fabs(r) > prim_res) prim_res = fabs(r);
+  }
+  csc_mv(P, 1, c->xs, c->vn, n);
+  for (j = 0; j < n; ++j) {
+    quad += c->vn[j] * c->xs[j];
+    lin += q[j] * c->xs[j];
+  }
+  csc_mtv(A, c->ys, c->dsol);
+  dual_res = 0.0;
+  for (j = 0; j < n; ++j) {
+    double r = q[j] + c->vn[j] + c->dsol[j];
+    if (scale_back) r *= w->scaling->Dinv->values[j];
+    if (fabs(r) > dual_res) dual_res = fabs(r);
+  }
+  if (scale_back) dual_res *= w->scaling->cinv;
+  obj = 0.5 * quad + lin;
+  if (st->scaling) obj *= w->scaling->cinv;
+
+  if (!((prim_res < info->prim_res && dual_res < info->dual_res) ||
+        (prim_res < info->prim_res && info->dual_res < 1e-10) ||
+        (dual_res < info->dual_res && info->prim_res < 1e-10)))
+    return PSCG_FOM_POLISH_FAILED;
+
+  info->obj_val = obj;
+  info->prim_res = prim_res;
+  info->dual_res = dual_res;
+  memcpy(w->x->values, c->xs, sizeof(double) * (size_t)n);
+  memcpy(w->z->values, c->zs, sizeof(double) * (size_t)m);
+  memcpy(w->y->values, c->ys, sizeof(double) * (size_t)m);
+  /* store_solution: unscale x = D x_s, y = cinv E y_s */
+  for (j = 0; j < n; ++j) s->solution->x[j] = st->scaling ? w->scaling->D->values[j] * c->xs[j] : c->xs[j];
+  for (j = 0; j < m; ++j)
+    s->solution->y[j] = st->scaling ? w->scaling->cinv * w->scaling->E->values[j] * c->ys[j] : c->ys[j];
+  return PSCG_FOM_POLISH_SUCCESS;
+}
+
+/* ---------------------------------------------------------------- 3. one family */
+static int solve_family(pscg_fom *c, int f, pscg_fom_result *r) {
+  const pscg_fom_family *F = &pscg_fom_families[f];
+  OSQPSolver *s = F->solver;
+  int j;
+  r->cost[f] = NAN;
+  r->iterations[f] = 0;
+  r->polish[f] = PSCG_FOM_POLISH_NOT_PERFORMED;
+  gather(c, F);
+  if (osqp_update_data_vec(s, NULL, c->l, c->u) != 0) {
+    r->status[f] = -1;
+    return 0;
+  }
+  if (osqp_update_data_mat(s, NULL, NULL, 0, c->Ax, NULL, F->nnz_a) != 0) {
+    r->status[f] = -2;
+    return 0;
+  }
+  osqp_solve(s);
+  r->status[f] = (int)s->info->status_val;
+  r->iterations[f] = (int)s->info->iter;
+  if (s->info->status_val != OSQP_SOLVED) return 0;
+  if (PSCG_FOM_POLISHING) r->polish[f] = polish(c, F, s);
+  r->cost[f] = s->info->obj_val;
+  for (j = 0; j < NZ; ++j) c->z[f][j] = s->solution->x[j];
+  return 1;
+}
+
+/* ---------------------------------------------------------------- 4. the tick */
+static int all_finite(const double *v, int n) {
+  int i;
+  for (i = 0; i < n; ++i)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+int pscg_fom_tick(pscg_fom *c, const double *x0, const double *Xs, const double *Us, pscg_fom_result *r) {
+  const pscg_fom_settings *s;
+  double lo[NU], hi[NU];
+  int f, n, k, best = -1, err;
+  if (!c || !x0 || !Xs || !Us || !r) return PSCG_FOM_EARG;
+  if (c != pscg_fom_owner) return PSCG_FOM_EOWNER;
+  if (!all_finite(x0, NX) || !all_finite(Xs, NX * (N + 1)) || !all_finite(Us, NU * N)) return PSCG_FOM_EINPUT;
+  s = &c->settings;
+  if ((err = fill(c, x0, Xs, Us)) != PSCG_FOM_OK) return err;
+  lo[0] = s->v_n_min;
+  lo[1] = -s->v_t_max;
+  hi[0] = s->v_n_max;
+  hi[1] = s->v_t_max;
+  c->ticks++;
+  for (f = 0; f < PSCG_FOM_NFAM; ++f) {
+    if (!solve_family(c, f, r)) {
+      c->family_failures[f]++;
+      continue;
+    }
+    if (best < 0 || r->cost[f] < r->cost[best]) best = f; /* first of equal costs, as min() */
+  }
+  if (best >= 0) {
+    for (n = 0; n < N; ++n)
+      for (k = 0; k < NU; ++k) {
+        double v = Us[NU * n + k] + c->z[best][NX * N + NU * n + k];
+        c->plan[NU * n + k] = v < lo[k] ? lo[k] : (v > hi[k] ? hi[k] : v);
+      }
+    c->have_plan = 1;
+    c->plan_step = 0;
+    r->u[0] = c->plan[0];
+    r->u[1] = c->plan[1];
+    r->family = best;
+    r->fallback = PSCG_FOM_FALLBACK_NONE;
+    return PSCG_FOM_OK;
+  }
+  /* no family solved: the previous plan's next input if within bounds, else v_n_min straight */
+  c->fallbacks++;
+  c->plan_step++;
+  r->family = -1;
+  if (c->have_plan && c->plan_step < N) {
+    const double *v = c->plan + NU * c->plan_step;
+    if (v[0] >= lo[0] - 1e-12 && v[0] <= hi[0] + 1e-12 && v[1] >= lo[1] - 1e-12 && v[1] <= hi[1] + 1e-12) {
+      r->u[0] = v[0];
+      r->u[1] = v[1];
+      r->fallback = PSCG_FOM_FALLBACK_PREVIOUS_PLAN;
+      return PSCG_FOM_OK;
+    }
+  }
+  r->u[0] = s->v_n_min;
+  r->u[1] = 0.0;
+  r->fallback = PSCG_FOM_FALLBACK_V_N_MIN;
+  return PSCG_FOM_OK;
+}
+
+int pscg_fom_plan(const pscg_fom *c, double *u_plan) {
+  int i;
+  if (!c || !u_plan || !c->have_plan) return -1;
+  for (i = 0; i < NU * N; ++i) u_plan[i] = c->plan[i];
+  return 0;
+}
+
+const char *pscg_fom_family_name(int f) {
+  return f >= 0 && f < PSCG_FOM_NFAM ? pscg_fom_families[f].name : NULL;
+}
+
+const char *pscg_fom_family_schedule(int f) {
+  return f >= 0 && f < PSCG_FOM_NFAM ? pscg_fom_families[f].schedule : NULL;
+}
+
+unsigned long pscg_fom_sizeof(void) { return (unsigned long)sizeof(pscg_fom); }
+
+int pscg_fom_dims(int *n, int *nfam, int *nz) {
+  if (n) *n = N;
+  if (nfam) *nfam = PSCG_FOM_NFAM;
+  if (nz) *nz = NZ;
+  return 0;
+}

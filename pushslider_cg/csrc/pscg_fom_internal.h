@@ -1,0 +1,33 @@
+/* pscg_fom_internal.h: the per-family tables emitted by controller_codegen.py
+ * (pscg_fom_tables.c) and read by pscg_fom.c.  Not part of the controller's API. */
+#ifndef PSCG_FOM_INTERNAL_H
+#define PSCG_FOM_INTERNAL_H
+
+#include "osqp.h"
+#include "pscg_fom.h"
+
+/* Entry j of a gather: c0[j] + sum_k c[T j + k] * buf[idx[T j + k]], T terms, summed in
+ * the order of pushslider_cg/qp.py (_Affine.eval). */
+typedef struct {
+  const char *name;     /* family name, e.g. "M1" */
+  const char *schedule; /* run-length label of its mode schedule, e.g. "up1-stick34" */
+  int m;                /* constraint rows */
+  int nnz_a;            /* nonzeros of A (CSC order of the OSQP workspace) */
+  const double *a_c0, *a_c;
+  const int *a_i;       /* 1 term per nonzero */
+  const double *l_c0, *l_c, *u_c0, *u_c;
+  const int *l_i, *u_i; /* PSCG_FOM_TERMS terms per row */
+  /* Polishing: the full KKT matrix [P + sigma I, A'; A, -sigma I] (n + m), permuted by a
+   * fill-reducing order, upper triangle in CSC.  perm[p] = unpermuted index at position p
+   * (0..n-1 variables, n + j row j), iperm its inverse.  src[e] >= 0: P nonzero src[e];
+   * src[e] >= PSCG_FOM_SRC_A: A nonzero src[e] - PSCG_FOM_SRC_A; -1: diagonal only. */
+  int nk, nnz_k;
+  const int *k_p, *k_i, *k_src, *perm, *iperm;
+  OSQPSolver *solver;   /* the family's generated workspace */
+} pscg_fom_family;
+
+#define PSCG_FOM_SRC_A 1000000
+
+extern const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM];
+
+#endif /* PSCG_FOM_INTERNAL_H */

@@ -1,0 +1,273 @@
+"""The whole Family-of-Modes tick in C (controller_codegen + OSQP code generation).
+
+* agreement: the C harness (built here with gcc from the generated folder's Makefile)
+  replays every tick of a Python closed-loop `line` and `targets` run; u_0 must equal
+  the Python runtime's (FOMController, same OSQP settings) to 1e-5 m/s, same family;
+* closed loops: the C controller driven through ctypes around the Python plant, and the
+  C plant + C controller of the harness, both complete the `line` scenario;
+* fallback, run-time settings, instance isolation, errors, no allocation, valgrind;
+* the C tick time next to the Python tick time, measured on the same ticks.
+"""
+import ctypes
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pushslider_cg import controller_codegen, plant, scenarios, simulate
+from pushslider_cg.ccontroller import CFOMController, closed_loop_ticks, stats_ms, python_tick_times, write_ticks
+from pushslider_cg.fom import FOMController
+from pushslider_cg.params import MPCSettings, SliderParams
+from pushslider_cg.simulate import RunLog, Tick
+
+REPO = Path(__file__).resolve().parent.parent
+
+pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is needed to build the C controller")
+needs_make = pytest.mark.skipif(shutil.which("make") is None, reason="make not installed")
+needs_valgrind = pytest.mark.skipif(shutil.which("valgrind") is None,
+                                    reason="valgrind not installed (CI installs it; apt-get install valgrind)")
+U_TOL = 1e-5  # m/s
+
+
+@pytest.fixture(scope="module")
+def folder():
+    return controller_codegen.ensure()
+
+
+@pytest.fixture(scope="module")
+def runs():
+    """The ticks of one Python closed-loop run per scenario: {name: (settings, ticks, summary)}."""
+    return {name: closed_loop_ticks(name) for name in ("line", "targets")}
+
+
+@pytest.fixture(scope="module")
+def harness(folder, tmp_path_factory):
+    """The harness, built with gcc by the generated folder's own Makefile (in a copy)."""
+    if shutil.which("make") is None:
+        return folder / controller_codegen.HARNESS  # built by controller_codegen.build (gcc)
+    d = tmp_path_factory.mktemp("ctrl") / "controller"
+    shutil.copytree(folder, d, ignore=shutil.ignore_patterns("obj", "*.so", controller_codegen.HARNESS))
+    proc = subprocess.run(["make", "-C", str(d), "-j2", "CC=gcc"], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-4000:]
+    own = [line for line in proc.stdout.splitlines() if re.search(r"pscg_fom(_tables|_harness|_bench)?\.c|pscg_model\.c", line)]
+    assert own and all("-std=c99 -Wall -Wextra -Werror" in line for line in own)
+    return d / controller_codegen.HARNESS
+
+
+def parse_harness(text: str) -> list:
+    out = []
+    for line in text.splitlines():
+        if not line.startswith("tick "):
+            continue
+        t = line.split()
+        i = t.index("cost")
+        nf = t.index("status") - i - 1
+        out.append({"family": int(t[3]), "fallback": int(t[5]), "u": np.array([float(t[7]), float(t[8])]),
+                    "cost": [float(v) for v in t[i + 1:i + 1 + nf]],
+                    "status": [int(v) for v in t[i + 2 + nf:i + 2 + 2 * nf]]})
+    return out
+
+
+def python_replay(settings, ticks):
+    ctrl = FOMController(settings=settings)
+    names = list(ctrl.families)
+    return names, [ctrl.control(*t) for t in ticks]
+
+
+def test_generated_folder_is_self_contained_and_ignored(folder):
+    rec = json.loads((folder / "controller.json").read_text())
+    assert rec["families"] == ["M1", "M2", "M3"]
+    assert rec["gather_check"]["max_abs_diff"] <= 1e-15
+    for f in ("pscg_fom.h", "pscg_fom.c", "pscg_fom_config.h", "pscg_fom_tables.c", "pscg_model.c", "pscg.h",
+              "Makefile", "osqp/osqp_configure.h", "osqp/src/osqp_api.c"):
+        assert (folder / f).exists(), f
+    for i in range(3):
+        assert (folder / "osqp" / f"pscg_fom_f{i}_workspace.c").exists()
+    # OSQP's generated sources live in the git-ignored build folder, not in generated/
+    assert not list((REPO / "generated").glob("*workspace*")) and not (REPO / "generated" / "osqp").exists()
+    if shutil.which("git") and (REPO / ".git").exists():
+        rel = folder.resolve().relative_to(REPO) if folder.resolve().is_relative_to(REPO) else None
+        if rel is not None:
+            assert subprocess.run(["git", "-C", str(REPO), "check-ignore", "-q", str(rel)]).returncode == 0
+
+
+def test_library_exports_one_prefix_and_allocates_nothing(folder):
+    lib = folder / controller_codegen.LIBRARY
+    if shutil.which("nm") is None:
+        pytest.skip("nm not installed")
+    defined = subprocess.run(["nm", "-D", "--defined-only", str(lib)], capture_output=True, text=True).stdout.split()
+    exported = [s for s in defined[2::3]]
+    assert exported and all(s.startswith("pscg_fom_") for s in exported), exported
+    undefined = subprocess.run(["nm", "-D", "--undefined-only", str(lib)], capture_output=True, text=True).stdout
+    assert not re.search(r"\b(malloc|calloc|realloc|free)\b", undefined), undefined
+
+
+def test_harness_agrees_with_the_python_runtime_on_line_and_targets(runs, harness, tmp_path):
+    slider = SliderParams()
+    for name, (settings, ticks, summary) in runs.items():
+        assert summary["success"], (name, summary)
+        path = write_ticks(tmp_path / f"{name}.ticks", ticks, slider, settings)
+        proc = subprocess.run([str(harness), "replay", str(path)], capture_output=True, text=True, timeout=60)
+        assert proc.returncode == 0, proc.stderr
+        got = parse_harness(proc.stdout)
+        names, want = python_replay(settings, ticks)
+        assert len(got) == len(want) == len(ticks) > 100
+        worst = 0.0
+        for k, (g, w) in enumerate(zip(got, want)):
+            fam = names[g["family"]] if g["family"] >= 0 else None
+            assert fam == w.family, (name, k, fam, w.family, g["cost"], w.costs)
+            worst = max(worst, np.abs(g["u"] - w.u).max())
+            assert np.abs(g["u"] - w.u).max() <= U_TOL, (name, k, g["u"], w.u)
+            solved = [g["status"][i] == 1 for i in range(len(names))]
+            assert solved == [w.statuses[n] == "solved" for n in names], (name, k)
+            for i, n in enumerate(names):
+                if solved[i]:
+                    assert g["cost"][i] == pytest.approx(w.costs[n], rel=1e-4, abs=1e-9)
+        print(f"\n{name}: {len(ticks)} ticks, max |u_C - u_Python| = {worst:.2e} m/s")
+
+
+def test_c_closed_loop_through_ctypes_completes_line(runs):
+    settings = runs["line"][0]
+    c = CFOMController(settings=settings)
+    sc = scenarios.make_scenario("line")
+    log = simulate.run_closed_loop(sc, c, plant.Plant())
+    s = simulate.summarize(log, sc, "fom-c", "osqp-codegen")
+    assert s["success"], s
+    assert s["fallbacks"] == 0
+    py = runs["line"][2]  # the Python controller's run of the same scenario
+    assert s["final_error"]["y"] == pytest.approx(py["final_error"]["y"], abs=1e-5)
+    assert s["ticks"] == py["ticks"]
+
+
+def test_c_plant_and_c_controller_complete_line(harness):
+    proc = subprocess.run([str(harness), "line", "6"], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    sc = scenarios.make_scenario("line")
+    log = RunLog("line")
+    for line in proc.stdout.splitlines():
+        t = line.split()
+        if t[0] == "step":
+            x = np.array([float(v) for v in t[5:9]])
+            u = np.array([float(v) for v in t[10:12]])
+            fam = int(t[13])
+            log.ticks.append(Tick(float(t[3]), x, u, f"M{fam + 1}" if fam >= 0 else "fallback", "?", 0.0, {}))
+        elif t[0] == "event":
+            log.events.append((float(t[3]), "perturbation"))
+        elif t[0] == "final":
+            log.final_t = float(t[2])
+            log.final_state = np.array([float(v) for v in t[4:8]])
+            sc.perturbed_at = float(t[9]) if float(t[9]) >= 0 else None
+            log.contact_lost = t[11] == "1"
+    assert len(log.ticks) == 200 and sc.perturbed_at is not None
+    s = simulate.summarize(log, sc, "fom-c", "osqp-codegen")
+    assert s["success"], s
+
+
+def test_fallback_matches_fom_py():
+    """No family can keep |p_y| <= p_y_max from this contact: both fall back the same way."""
+    settings = MPCSettings(p_y_max=0.001)
+    c, py = CFOMController(settings=settings), FOMController(settings=settings)
+    N, h = settings.N, settings.h
+    Xs = np.zeros((4, N + 1))
+    Xs[0] = 0.05 * h * np.arange(N + 1)
+    Us = np.zeros((2, N))
+    Us[0] = 0.05
+    good, bad = np.zeros(4), np.array([0.0, 0.0, 0.0, 0.02])
+    for x0, expect in ((bad, "v_n_min straight"), (good, None), (bad, "previous plan"), (bad, "previous plan")):
+        a, b = py.control(x0, Xs, Us), c.control(x0, Xs, Us)
+        assert b.fallback == a.fallback == expect
+        assert b.family == a.family
+        assert np.abs(a.u - b.u).max() <= U_TOL
+    assert np.allclose(c.plan(), py._last_plan, atol=U_TOL)
+
+
+def test_run_time_settings_are_honoured(runs):
+    """h, bounds, epsilon and the slider are inputs of the C controller, not generated in."""
+    slider = SliderParams(mu_p=0.2)
+    settings = MPCSettings(h=0.025, v_n_min=0.01, v_n_max=0.08, v_t_max=0.05, p_y_max=0.02, epsilon=0.003)
+    c, py = CFOMController(slider, settings), FOMController(slider, settings)
+    _, ticks, _ = runs["line"]
+    assert c.folder == controller_codegen.default_dir()  # the same build serves every run-time setting
+    for x0, Xs, Us in ticks[40:70]:
+        a, b = py.control(x0, Xs, Us), c.control(x0, Xs, Us)
+        assert a.family == b.family
+        assert np.abs(a.u - b.u).max() <= U_TOL
+
+
+def test_instances_are_independent(runs):
+    settings, ticks, _ = runs["line"]
+    a, b = CFOMController(settings=settings), CFOMController(settings=settings)
+    alone = CFOMController(settings=settings)
+    ref = [alone.control(*t).u for t in ticks[40:60]]
+    for k, t in enumerate(ticks[40:60]):
+        ra = a.control(*t)
+        b.control(*ticks[0])  # interleaved ticks of another controller
+        assert np.array_equal(ra.u, ref[k])
+
+
+def test_errors_are_reported(runs):
+    c = CFOMController()
+    _, ticks, _ = runs["line"]
+    x0, Xs, Us = ticks[0]
+    with pytest.raises(ValueError, match="finite"):
+        c.control([0, 0, np.nan, 0], Xs, Us)
+    lib, P = c._lib, ctypes.POINTER(ctypes.c_double)
+    bad = np.array([0, 0, np.nan, 0.0])
+    Xf, Uf = np.ascontiguousarray(Xs.ravel(order="F")), np.ascontiguousarray(Us.ravel(order="F"))
+    r = c._Result()
+    assert lib.pscg_fom_tick(c._mem, bad.ctypes.data_as(P), Xf.ctypes.data_as(P), Uf.ctypes.data_as(P),
+                             ctypes.byref(r)) == -2
+    s = c._csettings.__class__.from_buffer_copy(c._csettings)
+    s.v_n_min = 0.5  # > v_n_max
+    assert lib.pscg_fom_set_settings(c._mem, ctypes.byref(s)) == -3
+    other = ctypes.create_string_buffer(c.struct_bytes)  # a second struct claims the workspaces
+    assert lib.pscg_fom_init(other, ctypes.byref(c._csettings)) == 0
+    assert lib.pscg_fom_tick(c._mem, x0.ctypes.data_as(P), Xf.ctypes.data_as(P), Uf.ctypes.data_as(P),
+                             ctypes.byref(r)) == -6
+
+
+@needs_valgrind
+def test_valgrind_finds_no_errors_or_leaks_in_the_harness(runs, harness, tmp_path):
+    settings, ticks, _ = runs["line"]
+    path = write_ticks(tmp_path / "v.ticks", ticks[40:70], SliderParams(), settings)  # the perturbation
+    for args in (["replay", str(path)], ["line", "0.3"]):
+        proc = subprocess.run(["valgrind", "--error-exitcode=1", "--leak-check=full", "--errors-for-leak-kinds=all",
+                               "-q", str(harness), *args], capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, (args, proc.stderr[-3000:])
+        assert "tick " in proc.stdout or "final " in proc.stdout
+
+
+def test_c_tick_time_next_to_the_python_tick_time(runs, harness, tmp_path):
+    """Same ticks, same run: the C tick (in C, clock_gettime) and FOMController.control."""
+    report = {}
+    for name, (settings, ticks, _) in runs.items():
+        c = CFOMController(settings=settings)
+        c_t = c.time_ticks(ticks, repeats=3)
+        py_t = python_tick_times(ticks, SliderParams(), settings, repeats=1)
+        report[name] = {"c_ms": stats_ms(c_t), "python_ms": stats_ms(py_t)}
+        assert np.all(c_t > 0) and np.all(np.isfinite(c_t))
+    out = controller_codegen.default_dir() / "tick_times.json"
+    out.write_text(json.dumps(report, indent=2) + "\n")
+    for name, r in report.items():
+        print(f"\n{name}: C tick median {r['c_ms']['median']:.3f} ms, p99 {r['c_ms']['p99']:.3f} ms; "
+              f"Python tick median {r['python_ms']['median']:.3f} ms, p99 {r['python_ms']['p99']:.3f} ms")
+
+
+def test_the_documented_controller_snippet_compiles_strictly(folder, tmp_path):
+    import re as _re
+
+    snippets = _re.findall(r"```c\n(.*?)```", (REPO / "docs" / "embedding.md").read_text(), _re.S)
+    snippet = next(s for s in snippets if "pscg_fom_tick" in s)
+    head, body = snippet.split("\n", 1)
+    statics = "\n".join(line for line in body.splitlines() if line.startswith("static "))
+    rest = "\n".join(line for line in body.splitlines() if not line.startswith("static "))
+    src = tmp_path / "ctrl_snippet.c"
+    src.write_text(head + "\nstatic double x0[PSCG_NX], Xs[PSCG_NX * (PSCG_FOM_N + 1)], Us[PSCG_NU * PSCG_FOM_N];\n"
+                   "static void apply(const double *u) { (void)u; }\n" + statics + "\nint main(void) {\n" + rest + "\n}\n")
+    proc = subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", f"-I{folder}", "-c", str(src), "-o",
+                           str(tmp_path / "s.o")], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
