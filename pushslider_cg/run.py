@@ -23,6 +23,8 @@ examples:
   python -m pushslider_cg.run                                  # line, FOM, OSQP
   python -m pushslider_cg.run --scenario targets --solver clarabel
   python -m pushslider_cg.run --set plant.mu_p=0.2 --set mpc.N=20   # model mismatch, shorter horizon
+  python -m pushslider_cg.run --set disturbance.noise_std=[0,0.001,1,0] --set disturbance.delay_ticks=2
+  python -m pushslider_cg.run --set disturbance.pushes_rate_hz=0.5 --set disturbance.seed=7  # random pushes
   python -m pushslider_cg.run --config my.toml --print-config
 """
 
@@ -34,7 +36,8 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--mode", default=None, help="controller: fom (default) or miqp")
     ap.add_argument("--scenario", default=None, help=f"one of {', '.join(SCENARIOS)} (default line)")
     ap.add_argument("--solver", default=None, help=f"QP solver for FOM: {', '.join(SOLVERS)} (default osqp)")
-    ap.add_argument("--config", type=Path, default=None, help="TOML file with [scenario] [plant] [model] [mpc] [miqp]")
+    ap.add_argument("--config", type=Path, default=None,
+                    help="TOML file with [scenario] [plant] [model] [mpc] [disturbance] [miqp]")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="override one setting (repeatable), e.g. --set mpc.N=20 --set plant.mu_p=0.25")
     ap.add_argument("--out", type=Path, default=None, help="output folder (default runs/<scenario>-<mode>)")
@@ -108,6 +111,15 @@ def format_summary(s: dict) -> str:
     rows += [("families", ", ".join(f"{k} {v}" for k, v in s["family_counts"].items())),
              ("plant modes", ", ".join(f"{k} {v}" for k, v in s["plant_mode_counts"].items())),
              ("fallbacks", s["fallbacks"])]
+    plant, model = s.get("config", {}).get("plant", {}), s.get("config", {}).get("model", {})
+    mismatch = [f"{k} {plant[k]:.4g} vs {model[k]:.4g}" for k in ("mu_p", "mu_g", "m", "a", "b", "g", "c")
+                if k in plant and k in model and plant[k] != model[k]]
+    if mismatch:
+        rows.append(("plant vs model", ", ".join(mismatch)))
+    if "disturbance" in s:
+        d = s["disturbance"]
+        rows.append(("disturbance", f"noise std {d['noise_std']}, delay {d['delay_ticks']} ticks, "
+                                    f"{d['pushes_applied']} pushes (seed {d['seed']})"))
     if "miqp_fallbacks" in s:
         rows.append(("MIQP -> FOM fallbacks", s["miqp_fallbacks"]))
     width = max(len(r[0]) for r in rows)
@@ -143,7 +155,8 @@ def _run(cfg, args) -> int:
     print(f"{cfg.scenario_name} scenario, {cfg.mode} controller ({settings.solver}), N = {settings.N}, "
           f"h = {settings.h} s; writing to {out}/", file=sys.stderr)
     progress = Progress(f"{cfg.scenario_name}/{cfg.mode}", enabled=not args.quiet)
-    log = run_closed_loop(scenario, controller, Plant(plant_params), cfg.plant_substeps(), progress)
+    log = run_closed_loop(scenario, controller, Plant(plant_params), cfg.plant_substeps(), progress,
+                          disturbance=cfg.disturbance_settings())
     progress.close()
     summary = summarize(log, scenario, cfg.mode, settings.solver)
     summary["h_s"] = settings.h
