@@ -22,24 +22,13 @@ from .fom import FOMController
 from .params import MPCSettings, SliderParams
 from .plant import Plant
 from .scenarios import make_scenario
-from .simulate import run_closed_loop
+from .simulate import RecordingController, run_closed_loop
 
 PARTS = ("linearize", "update", "solve", "tick")
 
 
-class _Recorder:
-    """Wraps a controller and keeps every (x0, Xs, Us) it was asked to control."""
-
-    def __init__(self, inner):
-        self.inner, self.settings, self.calls = inner, inner.settings, []
-
-    def control(self, x0, Xs, Us):
-        self.calls.append((np.array(x0, float), np.array(Xs, float), np.array(Us, float)))
-        return self.inner.control(x0, Xs, Us)
-
-
 def replay_states(scenario: str, settings: MPCSettings) -> list:
-    rec = _Recorder(FOMController(settings=settings))
+    rec = RecordingController(FOMController(settings=settings))
     run_closed_loop(make_scenario(scenario), rec, Plant())
     return rec.calls
 

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from . import controller_codegen
-from .fom import check_state
+from .fom import check_nominal, check_state
 from .model import NU, NX
 from .params import MPCSettings, SliderParams
 
@@ -139,11 +139,7 @@ class CFOMController:
         """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
         N = self.N
         x0 = check_state("x0 (measured state)", x0)
-        Xs, Us = np.asarray(Xs, float), np.asarray(Us, float)
-        if Xs.shape != (NX, N + 1) or Us.shape != (NU, N):
-            raise ValueError(f"nominal must be Xs (4, {N + 1}) and Us (2, {N}); got {Xs.shape}, {Us.shape}")
-        if not (np.all(np.isfinite(Xs)) and np.all(np.isfinite(Us))):
-            raise ValueError("nominal trajectory contains non-finite values")
+        Xs, Us = check_nominal(Xs, Us, N)
         self._x0[:] = x0
         self._Xs[:] = Xs.ravel(order="F")
         self._Us[:] = Us.ravel(order="F")
@@ -203,17 +199,6 @@ def write_ticks(path: Path, ticks, slider: SliderParams, settings: MPCSettings) 
 
 
 # --------------------------------------------------------------------------- benchmark
-class _Recorder:
-    """A controller that records every (x0, Xs, Us) it is asked about."""
-
-    def __init__(self, inner):
-        self.inner, self.settings, self.ticks = inner, inner.settings, []
-
-    def control(self, x0, Xs, Us):
-        self.ticks.append((np.array(x0, float), np.array(Xs, float), np.array(Us, float)))
-        return self.inner.control(x0, Xs, Us)
-
-
 def closed_loop_ticks(scenario_name: str, slider: SliderParams | None = None, settings: MPCSettings | None = None,
                       controller=None):
     """(settings, ticks [(x0, Xs, Us)], summary) of a closed-loop run of a scenario with the
@@ -224,10 +209,10 @@ def closed_loop_ticks(scenario_name: str, slider: SliderParams | None = None, se
     slider = slider or SliderParams()
     sc = scenarios.make_scenario(scenario_name)
     settings = settings or (MPCSettings(v_t_max=0.3) if scenario_name == "targets" else MPCSettings())
-    rec = _Recorder(controller or FOMController(slider, settings))
+    rec = simulate.RecordingController(controller or FOMController(slider, settings))
     log = simulate.run_closed_loop(sc, rec, plant.Plant(slider))
     summary = simulate.summarize(log, sc, "fom", settings.solver)
-    return settings, rec.ticks, summary
+    return settings, rec.calls, summary
 
 
 def python_tick_times(ticks, slider, settings, repeats: int = 3) -> np.ndarray:

@@ -14,7 +14,7 @@ import numpy as np
 from . import native
 from .families import paper_families
 from .model import MODES, NU, NX
-from .params import MPCSettings, SliderParams
+from .params import MPCSettings, SliderParams, check_vector
 from .qp import HorizonData, QPTemplate, TemplateGroup, unpack
 from .solvers import QPResult, make_solver
 
@@ -35,12 +35,18 @@ class ControlResult:
 
 
 def check_state(name: str, x) -> np.ndarray:
-    arr = np.asarray(x, dtype=float).reshape(-1)
-    if arr.shape != (NX,):
-        raise ValueError(f"{name} must have {NX} entries [x, y, theta, p_y], got shape {np.shape(x)}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
-    return arr
+    """A finite state [x, y, theta, p_y], or ValueError naming it."""
+    return check_vector(f"{name} [x, y, theta, p_y]", x, NX)
+
+
+def check_nominal(Xs, Us, N: int) -> tuple[np.ndarray, np.ndarray]:
+    """Nominal states (4, N+1) and inputs (2, N) as finite arrays, or ValueError."""
+    Xs, Us = np.asarray(Xs, float), np.asarray(Us, float)
+    if Xs.shape != (NX, N + 1) or Us.shape != (NU, N):
+        raise ValueError(f"nominal must be Xs (4, {N + 1}) and Us (2, {N}); got {Xs.shape}, {Us.shape}")
+    if not (np.all(np.isfinite(Xs)) and np.all(np.isfinite(Us))):
+        raise ValueError("nominal trajectory contains non-finite values")
+    return Xs, Us
 
 
 class FOMController:
@@ -100,11 +106,7 @@ class FOMController:
         """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
         N = self.settings.N
         x0 = check_state("x0 (measured state)", x0)
-        Xs, Us = np.asarray(Xs, float), np.asarray(Us, float)
-        if Xs.shape != (NX, N + 1) or Us.shape != (NU, N):
-            raise ValueError(f"nominal must be Xs (4, {N + 1}) and Us (2, {N}); got {Xs.shape}, {Us.shape}")
-        if not (np.all(np.isfinite(Xs)) and np.all(np.isfinite(Us))):
-            raise ValueError("nominal trajectory contains non-finite values")
+        Xs, Us = check_nominal(Xs, Us, N)
         self.prepare(x0, Xs, Us)
         results = {k: self.solve_family(k) for k in self.families}
         ok = {k: r for k, r in results.items() if r.ok}

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "mean_radius_rectangle", "check_positive", "check_finite"]
+__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "check_vector", "mean_radius_rectangle", "check_positive", "check_finite"]
 
 
 def check_finite(name: str, value) -> float:
@@ -26,6 +26,19 @@ def check_finite(name: str, value) -> float:
     if not math.isfinite(v):
         raise ValueError(f"{name} must be finite, got {value!r}")
     return v
+
+
+def check_vector(name: str, value, n: int) -> np.ndarray:
+    """``value`` as a finite float array of n entries, or ValueError naming ``name``."""
+    try:
+        arr = np.asarray(value, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be {n} numbers, got {value!r}") from None
+    if arr.shape != (n,):
+        raise ValueError(f"{name} must have {n} entries, got shape {np.shape(value)}")
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
+    return arr
 
 
 def check_positive(name: str, value) -> float:

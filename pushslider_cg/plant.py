@@ -14,18 +14,9 @@ import numpy as np
 
 from . import native
 from .model import MODE_CODES, NU, NX
-from .params import SliderParams
+from .params import SliderParams, check_vector
 
 _DEFAULT = SliderParams()
-
-
-def _check_vector(name: str, v, n: int) -> np.ndarray:
-    arr = np.asarray(v, dtype=float).reshape(-1)
-    if arr.shape != (n,):
-        raise ValueError(f"{name} must have {n} entries, got shape {np.shape(v)}")
-    if not np.all(np.isfinite(arr)):
-        raise ValueError(f"{name} must be finite, got {arr.tolist()}")
-    return arr
 
 
 class Plant:
@@ -48,8 +39,8 @@ class Plant:
         Stops early (``left_face``) when the contact point leaves the face,
         |p_y| > b/2, or the state stops being finite (``diverged``).
         """
-        x = _check_vector("x", x, NX)
-        u = _check_vector("u", u, NU)
+        x = check_vector("x", x, NX)
+        u = check_vector("u", u, NU)
         if not (h > 0 and np.isfinite(h)):
             raise ValueError(f"h must be positive and finite, got {h!r}")
         if int(substeps) < 1:
@@ -95,7 +86,7 @@ def _plant(params: SliderParams | None) -> Plant:
 
 def xdot(x, u, params: SliderParams | None = None) -> tuple[np.ndarray, str]:
     """(x_dot, mode) of the hybrid plant; mode in {"stick", "slide_up", "slide_down", "separate"}."""
-    return _plant(params).xdot(_check_vector("x", x, NX), _check_vector("u", u, NU))
+    return _plant(params).xdot(check_vector("x", x, NX), check_vector("u", u, NU))
 
 
 def step(x, u, h: float, params: SliderParams | None = None, substeps: int = 10) -> StepResult:

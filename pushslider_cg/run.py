@@ -11,11 +11,11 @@ import csv
 import json
 import math
 import sys
-import time
 from pathlib import Path
 
 from . import config as config_mod
 from .params import SOLVERS
+from .progress import ProgressBar
 from .scenarios import SCENARIOS
 
 EXAMPLES = """\
@@ -47,30 +47,12 @@ def build_parser() -> argparse.ArgumentParser:
     return ap
 
 
-class Progress:
-    """A one-line progress bar on stderr (redrawn at most ~20 times a second)."""
-
-    def __init__(self, label: str, enabled: bool = True, stream=sys.stderr):
-        self.label, self.enabled, self.stream = label, enabled, stream
-        self._last = 0.0
-        self._t0 = time.perf_counter()
+class Progress(ProgressBar):
+    """Closed-loop progress: simulated time and the slider's pose."""
 
     def __call__(self, k: int, n: int, t: float, x) -> None:
-        now = time.perf_counter()
-        if not self.enabled or (now - self._last < 0.05 and k < n):
-            return
-        self._last = now
-        frac = k / max(n, 1)
-        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
-        self.stream.write(f"\r{self.label} [{bar}] {100 * frac:5.1f}%  t = {t:5.2f} s  "
-                          f"x = {x[0]:+.3f} y = {x[1]:+.3f} theta = {math.degrees(x[2]):+6.1f} deg  "
-                          f"({now - self._t0:.1f} s)")
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            self.stream.write("\n")
-            self.stream.flush()
+        self.draw(k, n, f"{100 * k / max(n, 1):5.1f}%  t = {t:5.2f} s  x = {x[0]:+.3f} y = {x[1]:+.3f} "
+                        f"theta = {math.degrees(x[2]):+6.1f} deg  ({self.elapsed:.1f} s)")
 
 
 def make_controller(cfg: config_mod.RunConfig):

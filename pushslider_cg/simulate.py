@@ -54,6 +54,18 @@ def _fmt(v) -> str:
     return "[" + ", ".join(f"{e:.4g}" for e in np.asarray(v, float)) + "]"
 
 
+class RecordingController:
+    """Wraps a controller and keeps every (x0, Xs, Us) it was asked about, so that the
+    ticks of a closed-loop run can be replayed (benchmarks, agreement tests)."""
+
+    def __init__(self, inner):
+        self.inner, self.settings, self.calls = inner, inner.settings, []
+
+    def control(self, x0, Xs, Us):
+        self.calls.append((np.array(x0, float), np.array(Xs, float), np.array(Us, float)))
+        return self.inner.control(x0, Xs, Us)
+
+
 def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, progress=None,
                     disturbance=None) -> RunLog:
     """Simulate until the scenario is done, contact is lost, or its duration ends.

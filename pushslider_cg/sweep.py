@@ -42,6 +42,7 @@ from pathlib import Path
 import numpy as np
 
 from . import config as config_mod
+from .progress import ProgressBar
 from .scenarios import SCENARIOS
 
 EXAMPLES = """\
@@ -273,34 +274,19 @@ def _mm(v):
 # ----------------------------------------------------------------------------
 # running many
 # ----------------------------------------------------------------------------
-class Progress:
-    """A one-line progress bar of finished runs on stderr."""
+class Progress(ProgressBar):
+    """Sweep progress: finished runs, successes, elapsed time and ETA."""
 
-    def __init__(self, label: str, n: int, enabled: bool = True, stream=sys.stderr):
-        self.label, self.n, self.enabled, self.stream = label, n, enabled, stream
-        self.done = self.ok = 0
-        self.t0 = time.perf_counter()
-        self._last = 0.0
+    def __init__(self, label: str, n: int, enabled: bool = True, stream=None):
+        super().__init__(label, enabled, stream, every_s=0.1)
+        self.n, self.done, self.ok = n, 0, 0
 
     def update(self, row: dict) -> None:
         self.done += 1
         self.ok += bool(row.get("success"))
-        now = time.perf_counter()
-        if not self.enabled or (now - self._last < 0.1 and self.done < self.n):
-            return
-        self._last = now
-        el = now - self.t0
-        eta = el / self.done * (self.n - self.done)
-        frac = self.done / self.n
-        bar = "#" * int(30 * frac) + "." * (30 - int(30 * frac))
-        self.stream.write(f"\r{self.label} [{bar}] {self.done}/{self.n} runs, {self.ok} succeeded  "
-                          f"({el:.0f} s, ETA {eta:.0f} s) ")
-        self.stream.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            self.stream.write("\n")
-            self.stream.flush()
+        eta = self.elapsed / self.done * (self.n - self.done)
+        self.draw(self.done, self.n, f"{self.done}/{self.n} runs, {self.ok} succeeded  "
+                                     f"({self.elapsed:.0f} s, ETA {eta:.0f} s) ")
 
 
 def run_all(tasks: list, workers: int, progress: Progress | None = None) -> list[dict]:
