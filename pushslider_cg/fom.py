@@ -6,7 +6,6 @@ every family fails the controller falls back to a safe input and says so.
 """
 from __future__ import annotations
 
-import time
 from dataclasses import dataclass, field
 
 import numpy as np

@@ -140,7 +140,9 @@ def _run(cfg, args) -> int:
     log = run_closed_loop(scenario, controller, Plant(plant_params), cfg.plant_substeps(), progress,
                           disturbance=cfg.disturbance_settings())
     progress.close()
-    summary = summarize(log, scenario, cfg.mode, settings.solver)
+    # the MIQP is solved by Bonmin; its FOM fallback (and the QP polish) use settings.solver
+    solver = settings.solver if cfg.mode == "fom" else f"bonmin (FOM fallback: {settings.solver})"
+    summary = summarize(log, scenario, cfg.mode, solver)
     summary["h_s"] = settings.h
     summary["p_y_max_m"] = settings.p_y_max
     if hasattr(controller, "miqp_fallbacks"):

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pushslider_cg import codegen, model, native
+from pushslider_cg import codegen, native
 
 REPO = Path(__file__).resolve().parent.parent
 GEN = REPO / "generated"
