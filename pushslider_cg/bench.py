@@ -167,7 +167,23 @@ def call_overhead(N: int, calls: int = 2000) -> list:
     return rows
 
 
-def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks: int, progress=print) -> dict:
+def _bench_miqp(slider, settings, states, n_ticks: int, scenario, progress) -> list:
+    """The MIQP controller at its defaults (Bonmin B-BB), on n_ticks evenly sampled ticks."""
+    from . import miqp
+
+    if not miqp.bonmin_available():
+        progress(f"[{scenario}] MIQP skipped: CasADi has no Bonmin plugin")
+        return []
+    ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings())
+    idx = np.linspace(0, len(states) - 1, n_ticks).astype(int)
+    progress(f"[{scenario}] timing miqp-bonmin on {len(idx)} sampled ticks (seconds each) ...")
+    times = [_timed(lambda i=i: ctrl.control(*states[i]))[0] for i in idx]
+    return [{"name": "miqp-bonmin", "part": "tick", "scenario": scenario, **stats_us(times),
+             "period_multiple": float(np.median(times)) / settings.h, "miqp_fallbacks": ctrl.miqp_fallbacks}]
+
+
+def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks: int, progress=print,
+                  miqp_ticks: int = 8) -> dict:
     slider = SliderParams()
     out = {"machine": machine(), "N": N, "h_s": 0.03, "repetitions": reps, "warmup_ticks": warmup,
            "results": [], "agreement": []}
@@ -183,6 +199,9 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
             if solver == "c":
                 out["results"] += _bench_c(slider, settings, states, reps, warmup, sc, progress)
                 continue
+            if solver == "miqp":
+                out["results"] += _bench_miqp(slider, settings, states, miqp_ticks, sc, progress)
+                continue
             label, st = _solver_settings(solver, settings)
             progress(f"[{sc}] timing fom-{label} ...")
             r = reps if solver != "clarabel" else 1
@@ -193,11 +212,12 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
             out["results"] += rows
         progress(f"[{sc}] timing the reference tick on {min(ref_ticks, len(states))} ticks ...")
         ref = reference_tick(slider, settings)
-        sample = states[warmup:warmup + ref_ticks] if len(states) > warmup + ref_ticks else states
+        picks = np.linspace(min(warmup, len(states) - 1), len(states) - 1, min(ref_ticks, len(states))).astype(int)
+        sample = [states[i] for i in picks]  # spread over the run, perturbation included
         ref_t = [_timed(lambda s=s: ref(*s))[0] for s in sample]
         out["results"].append({"name": "reference", "part": "tick", "scenario": sc, **stats_us(ref_t),
                                "period_multiple": float(np.median(ref_t)) / settings.h})
-        base = "clarabel" if "clarabel" in u0s else next(iter(u0s))
+        base = "clarabel" if "clarabel" in u0s else next(iter(u0s), None)
         for label, us in u0s.items():
             if label == base:
                 continue
@@ -209,19 +229,46 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
 
 
 def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list:
-    """The whole tick in the generated C controller (OSQP code generation), timed in C."""
+    """The whole tick in the generated C controller (OSQP code generation), timed in C:
+    n_threads 1 and 2 (the family QPs solved in parallel by a pthread pool), with the
+    project's OSQP settings (fom-osqp-c*: eps 1e-5, polish) and with OSQP's own defaults
+    (fom-osqp-raw-c*: eps 1e-3, no polish; a second generated controller).  The replays of
+    the variants are interleaved (one replay of each in turn, each from pscg_fom_init) so
+    that load changes hit all alike.  Every row also gives the first-input
+    difference to the Python FOMController with the project's settings on the same ticks
+    (du0_vs_fom_osqp_*, m/s; both controllers fresh, one pass)."""
     from . import ccontroller
 
-    progress(f"[{scenario}] timing fom-osqp-c (the tick in C; builds build/controller/ if needed) ...")
+    variants = [("fom-osqp-c", settings, 1), ("fom-osqp-c-2t", settings, 2),
+                ("fom-osqp-raw-c", settings.with_(osqp_eps=1e-3, osqp_polish=False), 1),
+                ("fom-osqp-raw-c-2t", settings.with_(osqp_eps=1e-3, osqp_polish=False), 2)]
+    progress(f"[{scenario}] timing {', '.join(v[0] for v in variants)} (the tick in C; builds build/controller*/ "
+             f"if needed) ...")
+    ctrls = {}
     try:
-        c = ccontroller.CFOMController(slider, settings)
+        for name, st, nt in variants:
+            ctrls[name] = (ccontroller.CFOMController(slider, st, n_threads=nt), st, nt)
     except Exception as e:  # noqa: BLE001 - no compiler, or a horizon the C build does not cover
         progress(f"[{scenario}] C controller unavailable: {e}")
+        for c, _, _ in ctrls.values():
+            c.close()
         return []
-    t = c.time_ticks(states, max(reps, 3))[:, warmup:]
-    row = {"name": "fom-osqp-c", "part": "tick", "scenario": scenario, **stats_us(t.ravel()),
-           "period_multiple": float(np.median(t)) / settings.h}
-    return [row]
+    py = FOMController(slider, settings)
+    u_py = np.array([py.control(*s).u for s in states])
+    du0 = {name: np.abs(c.replay(states)["u"] - u_py).max(axis=1) for name, (c, _, _) in ctrls.items()}
+    times = {name: [] for name in ctrls}
+    for _ in range(max(reps, 3)):
+        for name, (c, _, _) in ctrls.items():
+            times[name].append(c.time_ticks(states, 1)[0, warmup:])
+    rows = []
+    for name, (c, st, nt) in ctrls.items():
+        t, du = np.concatenate(times[name]), du0[name]
+        c.close()
+        rows.append({"name": name, "part": "tick", "scenario": scenario, **stats_us(t),
+                     "period_multiple": float(np.median(t)) / settings.h, "n_threads": nt,
+                     "osqp_eps": st.osqp_eps, "osqp_polish": st.osqp_polish,
+                     "du0_vs_fom_osqp_max": float(du.max()), "du0_vs_fom_osqp_median": float(np.median(du))})
+    return rows
 
 
 def _solver_settings(solver: str, settings: MPCSettings):
@@ -251,13 +298,13 @@ def format_table(out: dict) -> str:
     m = out["machine"]
     lines = [f"machine: {m['cpu']}, {m['cores']} cores, load {m['load_1_5_15']}; N = {out['N']}, "
              f"h = {out['h_s'] * 1e3:.0f} ms; {out['repetitions']} repetitions, warm-up excluded",
-             f"{'scenario':<8} {'name':<16} {'part':<12} {'median':>9} {'p95':>9} {'p99':>9} {'max':>9} "
+             f"{'scenario':<8} {'name':<18} {'part':<10} {'median':>9} {'p95':>9} {'p99':>9} {'max':>9} "
              f"{'n':>6} {'iters':>6} {'x period':>9}",
              "-" * 104]
     for r in out["results"]:
         it = r.get("iterations_median")
         pm = r.get("period_multiple")
-        lines.append(f"{r['scenario']:<8} {r['name']:<16} {r['part']:<12} {r['median_us']:9.1f} {r['p95_us']:9.1f} "
+        lines.append(f"{r['scenario']:<8} {r['name']:<18} {r['part']:<10} {r['median_us']:9.1f} {r['p95_us']:9.1f} "
                      f"{r['p99_us']:9.1f} {r['max_us']:9.1f} {r['n']:6d} {'' if it is None else f'{it:6.0f}':>6} "
                      f"{'' if pm is None else f'{pm:9.4f}':>9}")
     lines.append("(times in microseconds; 'x period' = median tick / control period)")
@@ -267,18 +314,21 @@ def format_table(out: dict) -> str:
         lines.append(f"{a['scenario']}: |u0({a['a']}) - u0({a['b']})| max {a['max_du0']:.2e} m/s, "
                      f"median {a['median_du0']:.2e} m/s over {a['ticks']} ticks")
     for r in out["ratios"]:
-        lines.append(f"{r['scenario']}: {r['name']} tick is {r['speedup_vs_reference_median']:.1f}x faster "
-                     f"than the reference (medians)")
+        k = r["speedup_vs_reference_median"]
+        lines.append(f"{r['scenario']}: {r['name']} tick is "
+                     + (f"{k:.1f}x faster" if k >= 1 else f"{1 / k:.1f}x slower") + " than the reference (medians)")
     return "\n".join(lines)
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", default="line,targets", help="comma-separated (default line,targets)")
-    ap.add_argument("--solvers", default="osqp,osqp-loose,clarabel,c",
+    ap.add_argument("--solvers", default="osqp,osqp-tight,osqp-raw,clarabel,c,miqp",
                     help="comma-separated: osqp (our defaults: eps 1e-5, polish), osqp-loose (eps 1e-3, polish), "
                          "osqp-tight (eps 1e-7), osqp-raw (OSQP's own defaults: eps 1e-3, no polish), "
-                         "clarabel, c (the whole tick in the generated C controller)")
+                         "clarabel, c (the whole tick in the generated C controller), "
+                         "miqp (Bonmin at its defaults, on --miqp-ticks sampled ticks)")
+    ap.add_argument("--miqp-ticks", type=int, default=8, help="ticks timed for miqp (default 8)")
     ap.add_argument("--N", type=int, default=35, help="horizon (default 35)")
     ap.add_argument("--reps", type=int, default=3, help="replays of the recorded ticks per solver (default 3)")
     ap.add_argument("--warmup", type=int, default=5, help="ticks excluded at the start (default 5)")
@@ -290,7 +340,7 @@ def main(argv=None) -> int:
     try:
         for s in scen:
             make_scenario(s)
-        bad = [s for s in solvers if s not in ("osqp", "osqp-tight", "osqp-loose", "clarabel", "c", "osqp-raw")]
+        bad = [s for s in solvers if s not in ("osqp", "osqp-tight", "osqp-loose", "clarabel", "c", "osqp-raw", "miqp")]
         if bad:
             raise ValueError(f"unknown solver(s) {bad}")
         MPCSettings(N=args.N)
@@ -300,7 +350,7 @@ def main(argv=None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     out = run_benchmark(scen, solvers, args.N, args.reps, args.warmup, args.ref_ticks,
-                        progress=lambda s: print(s, file=sys.stderr, flush=True))
+                        progress=lambda s: print(s, file=sys.stderr, flush=True), miqp_ticks=args.miqp_ticks)
     print(format_table(out))
     if args.json:
         args.json.write_text(json.dumps(out, indent=2) + "\n")

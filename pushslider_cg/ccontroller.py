@@ -9,6 +9,11 @@ each ``pscg_fom_tick``, no Python in the loop).
 The C controller's OSQP workspaces are process globals (OSQP code generation), so each
 instance loads its own copy of the shared library: instances are independent.
 
+``CFOMController(..., n_threads=2)`` solves the three family QPs in parallel (a pool of
+``n_threads - 1`` C worker threads, started once, plus the calling thread; the GIL is
+released during the tick); results are bit-identical to ``n_threads=1``.  ``close()``
+(also called by ``__del__`` and on leaving a ``with`` block) joins the workers.
+
     python -m pushslider_cg.ccontroller          # C tick vs Python tick on the paper's runs
 """
 from __future__ import annotations
@@ -36,13 +41,14 @@ OSQP_STATUS = {1: "solved", 2: "solved inaccurate", 3: "primal infeasible", 4: "
                -1: "bounds update rejected", -2: "matrix update rejected"}
 POLISH = {-1: "failed", 0: "not performed", 1: "success"}
 ERRORS = {-1: "NULL argument", -2: "non-finite input", -3: "invalid settings", -4: "linearisation failed",
-          -5: "OSQP workspace reset failed", -6: "another controller owns the OSQP workspaces"}
+          -5: "OSQP workspace reset failed", -6: "another controller owns the OSQP workspaces",
+          -7: "the worker threads could not be started"}
 
 
 class _Settings(ctypes.Structure):
     _fields_ = [("h", ctypes.c_double), ("v_n_min", ctypes.c_double), ("v_n_max", ctypes.c_double),
                 ("v_t_max", ctypes.c_double), ("p_y_max", ctypes.c_double), ("epsilon", ctypes.c_double),
-                ("slider", ctypes.c_double * 3)]
+                ("slider", ctypes.c_double * 3), ("n_threads", ctypes.c_int)]
 
 
 def _result_type(nfam: int):
@@ -66,10 +72,11 @@ class CControlResult:
     family_index: int = -1
 
 
-def runtime_settings(slider: SliderParams, settings: MPCSettings) -> _Settings:
+def runtime_settings(slider: SliderParams, settings: MPCSettings, n_threads: int = 1) -> _Settings:
     s = _Settings(settings.h, settings.v_n_min, settings.v_n_max, settings.v_t_max, settings.p_y_max,
                   settings.epsilon)
     s.slider[:] = slider.vector().tolist()
+    s.n_threads = n_threads
     return s
 
 
@@ -85,12 +92,20 @@ def _load_private_copy(lib: Path) -> ctypes.CDLL:
 
 
 class CFOMController:
-    """The generated C controller for (slider, settings); builds it on first use."""
+    """The generated C controller for (slider, settings); builds it on first use.
+
+    n_threads: threads solving the family QPs (1 = serial, the default; 2..number of
+    families = in parallel, bit-identical results).  The OSQP settings (and N, the
+    weights, the families) are generated in: another configuration than the project's
+    is built in its own folder (controller_codegen.default_dir)."""
+
+    _lib = None
 
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
-                 families: dict | None = None, build_dir: Path | None = None):
+                 families: dict | None = None, build_dir: Path | None = None, n_threads: int = 1):
         self.slider = slider or SliderParams()
         self.settings = settings or MPCSettings()
+        self._closed = True
         if self.settings.p_y_max > 0.5 * self.slider.b:
             raise ValueError(f"mpc.p_y_max ({self.settings.p_y_max} m) lies beyond the face: it must be "
                              f"<= b/2 = {0.5 * self.slider.b} m")
@@ -101,6 +116,10 @@ class CFOMController:
         if N.value != self.settings.N:
             raise controller_codegen.ControllerBuildError(f"{self.folder}: built for N = {N.value}, not {self.settings.N}")
         self.N, self.nfam = N.value, nfam.value
+        if not (isinstance(n_threads, (int, np.integer)) and 1 <= n_threads <= self.nfam):
+            raise ValueError(f"n_threads must be an integer in 1..{self.nfam} (one thread per family at most), "
+                             f"not {n_threads!r}")
+        self.n_threads = int(n_threads)
         self._Result = _result_type(self.nfam)
         lib.pscg_fom_sizeof.restype = ctypes.c_ulong
         lib.pscg_fom_family_name.restype = ctypes.c_char_p
@@ -110,13 +129,14 @@ class CFOMController:
         lib.pscg_fom_init.argtypes = [ctypes.c_void_p, ctypes.POINTER(_Settings)]
         lib.pscg_fom_set_settings.argtypes = [ctypes.c_void_p, ctypes.POINTER(_Settings)]
         lib.pscg_fom_plan.argtypes = [ctypes.c_void_p, P]
+        lib.pscg_fom_free.argtypes = [ctypes.c_void_p]
         lib.pscg_fom_time_ticks.argtypes = [ctypes.c_void_p, ctypes.POINTER(_Settings), ctypes.c_int, P, P, P,
                                             ctypes.c_int, P, ctypes.c_void_p]
         self.families = [lib.pscg_fom_family_name(i).decode() for i in range(self.nfam)]
         self.schedules = {k: lib.pscg_fom_family_schedule(i).decode() for i, k in enumerate(self.families)}
         self.struct_bytes = int(lib.pscg_fom_sizeof())
         self._mem = ctypes.create_string_buffer(self.struct_bytes)
-        self._csettings = runtime_settings(self.slider, self.settings)
+        self._csettings = runtime_settings(self.slider, self.settings, self.n_threads)
         self._res = self._Result()
         self._x0 = np.zeros(NX)
         self._Xs = np.zeros(NX * (self.N + 1))
@@ -128,8 +148,33 @@ class CFOMController:
             raise RuntimeError(f"{what}: {ERRORS.get(rc, rc)}")
 
     def reset(self) -> None:
-        """Back to the state of a fresh controller (cold OSQP workspaces, no plan)."""
+        """Back to the state of a fresh controller (cold OSQP workspaces, no plan; to
+        rounding, see replay); reopens a closed controller."""
         self._check(self._lib.pscg_fom_init(self._mem, ctypes.byref(self._csettings)), "pscg_fom_init")
+        self._closed = False
+
+    def close(self) -> None:
+        """pscg_fom_free: join the worker threads and release the workspaces (idempotent;
+        reset() reopens)."""
+        if not self._closed and self._lib is not None:
+            self._closed = True
+            self._lib.pscg_fom_free(self._mem)
+
+    def __del__(self):
+        try:
+            self.close()
+        except Exception:  # noqa: BLE001 - interpreter shutdown
+            pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _require_open(self):
+        if self._closed:
+            raise RuntimeError("the C controller is closed (reset() reopens it)")
 
     @staticmethod
     def _ptr(a: np.ndarray):
@@ -138,6 +183,7 @@ class CFOMController:
     def control(self, x0, Xs, Us) -> CControlResult:
         """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
         N = self.N
+        self._require_open()
         x0 = check_state("x0 (measured state)", x0)
         Xs, Us = check_nominal(Xs, Us, N)
         self._x0[:] = x0
@@ -158,6 +204,7 @@ class CFOMController:
 
     def plan(self) -> np.ndarray | None:
         """The last plan's absolute inputs (2, N), or None."""
+        self._require_open()
         out = np.zeros(NU * self.N)
         if self._lib.pscg_fom_plan(self._mem, self._ptr(out)) != 0:
             return None
@@ -166,6 +213,7 @@ class CFOMController:
     def time_ticks(self, ticks, repeats: int = 20) -> np.ndarray:
         """Each tick's time in C (s), shape (repeats, len(ticks)): the ticks [(x0, Xs, Us)]
         replayed `repeats` times, each replay from a fresh controller.  Resets afterwards."""
+        self._require_open()
         x0s, Xss, Uss = pack_ticks(ticks, self.N)
         out = np.zeros(repeats * len(ticks))
         rc = self._lib.pscg_fom_time_ticks(self._mem, ctypes.byref(self._csettings), len(ticks), self._ptr(x0s),
@@ -173,6 +221,29 @@ class CFOMController:
         self.reset()
         self._check(rc, "pscg_fom_time_ticks")
         return out.reshape(repeats, len(ticks))
+
+    def replay(self, ticks) -> dict:
+        """The ticks [(x0, Xs, Us)] from pscg_fom_init, in C (pscg_fom_time_ticks with
+        results): arrays u (n, 2), family (n,), fallback (n,), cost / status / iterations /
+        polish (n, nfam), and the final plan (2, N) or None.  Resets afterwards.  The first
+        replay of a new instance is that of a fresh program; later ones agree with it to
+        rounding, not bit for bit (OSQP keeps the rounding of its rescaled data across init;
+        docs/embedding.md)."""
+        self._require_open()
+        x0s, Xss, Uss = pack_ticks(ticks, self.N)
+        res = (self._Result * max(len(ticks), 1))()
+        rc = self._lib.pscg_fom_time_ticks(self._mem, ctypes.byref(self._csettings), len(ticks), self._ptr(x0s),
+                                           self._ptr(Xss), self._ptr(Uss), 1, None, res)
+        plan = self.plan()
+        self.reset()
+        self._check(rc, "pscg_fom_time_ticks")
+        res = res[:len(ticks)]
+        return {"u": np.array([r.u[:] for r in res]).reshape(-1, NU), "family": np.array([r.family for r in res]),
+                "fallback": np.array([r.fallback for r in res]),
+                "cost": np.array([r.cost[:] for r in res]).reshape(-1, self.nfam),
+                "status": np.array([r.status[:] for r in res]).reshape(-1, self.nfam),
+                "iterations": np.array([r.iterations[:] for r in res]).reshape(-1, self.nfam),
+                "polish": np.array([r.polish[:] for r in res]).reshape(-1, self.nfam), "plan": plan}
 
 
 def pack_ticks(ticks, N: int):
@@ -231,20 +302,29 @@ def python_tick_times(ticks, slider, settings, repeats: int = 3) -> np.ndarray:
 
 def stats_ms(t: np.ndarray) -> dict:
     ms = np.asarray(t).ravel() * 1e3
-    return {"median": float(np.median(ms)), "p99": float(np.percentile(ms, 99)), "max": float(ms.max()),
-            "samples": int(ms.size)}
+    return {"median": float(np.median(ms)), "p95": float(np.percentile(ms, 95)), "p99": float(np.percentile(ms, 99)),
+            "max": float(ms.max()), "samples": int(ms.size)}
 
 
-def benchmark(scenarios=("line", "targets"), c_repeats: int = 10, py_repeats: int = 3) -> dict:
-    """C tick vs Python tick (median, p99, ms) on the ticks of each scenario's Python run."""
+def benchmark(scenarios=("line", "targets"), c_repeats: int = 10, py_repeats: int = 3, threads=(1, 2)) -> dict:
+    """C tick (per thread count) vs Python tick (median, p95, p99, ms) on the ticks of each
+    scenario's Python run; du0: max |u_0(C) - u_0(Python)| over the ticks (m/s)."""
     out = {}
     slider = SliderParams()
     for name in scenarios:
         settings, ticks, _ = closed_loop_ticks(name, slider)
-        c = CFOMController(slider, settings)
-        c_t = c.time_ticks(ticks, c_repeats)
         py_t = python_tick_times(ticks, slider, settings, py_repeats)
-        out[name] = {"ticks": len(ticks), "c_ms": stats_ms(c_t), "python_ms": stats_ms(py_t)}
+        from .fom import FOMController
+
+        py = FOMController(slider, settings)
+        u_py = np.array([py.control(*tk).u for tk in ticks])
+        c_rows = {}
+        for nt in threads:
+            with CFOMController(slider, settings, n_threads=nt) as c:
+                c_t = c.time_ticks(ticks, c_repeats)
+                du = float(np.abs(c.replay(ticks)["u"] - u_py).max())
+            c_rows[nt] = {**stats_ms(c_t), "du0": du}
+        out[name] = {"ticks": len(ticks), "c_ms": c_rows, "python_ms": stats_ms(py_t)}
     return out
 
 
@@ -253,13 +333,18 @@ def main(argv=None) -> int:
     ap.add_argument("--scenario", action="append", choices=["line", "targets"], help="default: both")
     ap.add_argument("--c-repeats", type=int, default=10)
     ap.add_argument("--py-repeats", type=int, default=3)
+    ap.add_argument("--threads", default="1,2", help="comma-separated n_threads of the C controller (default 1,2)")
     args = ap.parse_args(argv)
-    res = benchmark(tuple(args.scenario or ("line", "targets")), args.c_repeats, args.py_repeats)
-    print(f"{'scenario':10} {'ticks':>6} {'C median':>10} {'C p99':>9} {'Py median':>10} {'Py p99':>9} {'speed-up':>9}  (ms)")
+    threads = tuple(int(v) for v in args.threads.split(",") if v.strip())
+    res = benchmark(tuple(args.scenario or ("line", "targets")), args.c_repeats, args.py_repeats, threads)
+    print(f"{'scenario':10} {'ticks':>6} {'what':>10} {'median':>9} {'p95':>9} {'p99':>9} {'speed-up':>9} "
+          f"{'du0 m/s':>9}  (ms)")
     for name, r in res.items():
-        c, p = r["c_ms"], r["python_ms"]
-        print(f"{name:10} {r['ticks']:6d} {c['median']:10.3f} {c['p99']:9.3f} {p['median']:10.3f} {p['p99']:9.3f} "
-              f"{p['median'] / c['median']:8.1f}x")
+        p = r["python_ms"]
+        print(f"{name:10} {r['ticks']:6d} {'Python':>10} {p['median']:9.3f} {p['p95']:9.3f} {p['p99']:9.3f}")
+        for nt, c in r["c_ms"].items():
+            print(f"{name:10} {r['ticks']:6d} {f'C {nt}t':>10} {c['median']:9.3f} {c['p95']:9.3f} {c['p99']:9.3f} "
+                  f"{p['median'] / c['median']:8.1f}x {c['du0']:9.1e}")
     return 0
 
 

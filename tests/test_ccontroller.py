@@ -6,6 +6,9 @@
 * closed loops: the C controller driven through ctypes around the Python plant, and the
   C plant + C controller of the harness, both complete the `line` scenario;
 * fallback, run-time settings, instance isolation, errors, no allocation, valgrind;
+* n_threads >= 2 (the families solved in parallel by a pthread pool): every replayed tick
+  of `line` and `targets` bit-identical to the serial tick, the pool's lifetime (init /
+  pscg_fom_free), valgrind memcheck and helgrind (no race) with worker threads;
 * the C tick time next to the Python tick time, measured on the same ticks.
 """
 import ctypes
@@ -54,7 +57,7 @@ def harness(folder, tmp_path_factory):
     proc = subprocess.run(["make", "-C", str(d), "-j2", "CC=gcc"], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-4000:]
     own = [line for line in proc.stdout.splitlines() if re.search(r"pscg_fom(_tables|_harness|_bench)?\.c|pscg_model\.c", line)]
-    assert own and all("-std=c99 -Wall -Wextra -Werror" in line for line in own)
+    assert own and all("-std=c99 -Wall -Wextra -Werror" in line and "-pthread" in line for line in own)
     return d / controller_codegen.HARNESS
 
 
@@ -234,26 +237,129 @@ def test_errors_are_reported(runs):
 def test_valgrind_finds_no_errors_or_leaks_in_the_harness(runs, harness, tmp_path):
     settings, ticks, _ = runs["line"]
     path = write_ticks(tmp_path / "v.ticks", ticks[40:70], SliderParams(), settings)  # the perturbation
-    for args in (["replay", str(path)], ["line", "0.3"]):
+    for args in (["replay", str(path)], ["line", "0.3"], ["--threads", "2", "replay", str(path)],
+                 ["--threads", "2", "line", "0.3"]):
         proc = subprocess.run(["valgrind", "--error-exitcode=1", "--leak-check=full", "--errors-for-leak-kinds=all",
-                               "-q", str(harness), *args], capture_output=True, text=True, timeout=300)
+                               "--fair-sched=yes", "-q", str(harness), *args], capture_output=True, text=True,
+                              timeout=300)
         assert proc.returncode == 0, (args, proc.stderr[-3000:])
         assert "tick " in proc.stdout or "final " in proc.stdout
 
 
+def worker_solves(text: str) -> int:
+    m = re.search(r"worker_solves (\d+)", text)
+    assert m, text[-500:]
+    return int(m.group(1))
+
+
+@needs_valgrind
+def test_helgrind_finds_no_race_with_worker_threads(runs, harness, tmp_path):
+    """The families solved concurrently: helgrind (happens-before) reports no race, and the
+    workers did solve families (--fair-sched makes valgrind interleave the threads)."""
+    settings, ticks, _ = runs["line"]
+    path = write_ticks(tmp_path / "h.ticks", ticks[40:70], SliderParams(), settings)
+    for args in (["--threads", "2", "replay", str(path)], ["--threads", "3", "line", "0.3"]):
+        proc = subprocess.run(["valgrind", "--tool=helgrind", "--fair-sched=yes", "--error-exitcode=1", "-q",
+                               str(harness), *args], capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, (args, proc.stderr[-3000:])
+        assert "Possible data race" not in proc.stderr
+        assert worker_solves(proc.stdout) > 0, args
+
+
+def as_bits(a):
+    a = np.ascontiguousarray(a)
+    return a.view(np.int64) if a.dtype == np.float64 else a
+
+
+def test_parallel_ticks_are_bit_identical_to_serial(runs, harness, tmp_path):
+    """n_threads 2 and 3 reproduce every replayed tick of the serial controller bit for bit
+    (u, costs, statuses, iterations, polish, the final plan), through ctypes and through the
+    harness, and in closed loop."""
+    slider = SliderParams()
+    for name, (settings, ticks, _) in runs.items():
+        # Fresh controllers (each a private copy of the library), then a second replay of each
+        # after pscg_fom_init, the pool kept running.  (A re-initialised controller is compared
+        # with an equally re-initialised one: init restarts OSQP's iterates and rho, not the
+        # rounding its unscale / rescale of the data has accumulated, so a second replay
+        # differs from the first by rounding.)
+        ctrls = {nt: CFOMController(slider, settings, n_threads=nt) for nt in (1, 2, 3)}
+        for rep in range(2):
+            ref = ctrls[1].replay(ticks)
+            for nt in (2, 3):
+                got = ctrls[nt].replay(ticks)
+                for key, want in ref.items():
+                    assert np.array_equal(as_bits(got[key]), as_bits(want)), (name, nt, rep, key)
+        for c in ctrls.values():
+            c.close()
+        path = write_ticks(tmp_path / f"{name}.ticks", ticks, slider, settings)
+        out = {}
+        for nt in (1, 2):
+            proc = subprocess.run([str(harness), "--threads", str(nt), "replay", str(path)], capture_output=True,
+                                  text=True, timeout=60)
+            assert proc.returncode == 0, proc.stderr
+            out[nt] = [line for line in proc.stdout.splitlines() if line.startswith("tick ")]
+            print(f"\n{name}: n_threads {nt}: worker threads solved {worker_solves(proc.stdout)} family QPs")
+        assert out[1] == out[2] and len(out[1]) == len(ticks)
+    sc, logs = scenarios.make_scenario("line"), {}
+    for nt in (1, 2):
+        with CFOMController(slider, runs["line"][0], n_threads=nt) as c:
+            logs[nt] = simulate.run_closed_loop(sc, c, plant.Plant(slider))
+    assert len(logs[1].ticks) == len(logs[2].ticks) == runs["line"][2]["ticks"]
+    for a, b in zip(logs[1].ticks, logs[2].ticks):
+        assert np.array_equal(as_bits(a.u), as_bits(b.u)) and np.array_equal(as_bits(a.x), as_bits(b.x))
+
+
+def test_thread_count_is_validated_and_the_pool_is_released(runs):
+    for bad in (0, 4, 1.5):
+        with pytest.raises(ValueError, match="n_threads"):
+            CFOMController(n_threads=bad)
+    tasks = Path("/proc/self/task")
+    count = (lambda: len(list(tasks.iterdir()))) if tasks.exists() else (lambda: 0)
+    before = count()
+    c = CFOMController(n_threads=3)
+    assert count() - before == (2 if tasks.exists() else 0)  # two workers, started at init
+    lib, P = c._lib, ctypes.POINTER(ctypes.c_double)
+    s = c._csettings.__class__.from_buffer_copy(c._csettings)
+    s.n_threads = 2
+    assert lib.pscg_fom_set_settings(c._mem, ctypes.byref(s)) == -3  # n_threads is for init only
+    s.n_threads = 4
+    assert lib.pscg_fom_init(c._mem, ctypes.byref(s)) == -3
+    x0, Xs, Us = runs["line"][1][45]
+    u = c.control(x0, Xs, Us).u
+    c.reset()  # same n_threads: the running pool is kept
+    assert count() - before == (2 if tasks.exists() else 0)
+    other = ctypes.create_string_buffer(c.struct_bytes)
+    assert lib.pscg_fom_free(other) == -6  # not the owner: nothing done
+    assert lib.pscg_fom_free(None) == -1
+    c.close()
+    assert count() == before  # joined
+    with pytest.raises(RuntimeError, match="closed"):
+        c.control(x0, Xs, Us)
+    c.close()  # idempotent
+    c.reset()  # reopens, restarts the pool
+    assert count() - before == (2 if tasks.exists() else 0)
+    assert np.array_equal(c.control(x0, Xs, Us).u, u)
+    del c
+    assert count() == before  # __del__ joins the workers
+
+
 def test_c_tick_time_next_to_the_python_tick_time(runs, harness, tmp_path):
-    """Same ticks, same run: the C tick (in C, clock_gettime) and FOMController.control."""
+    """Same ticks, same run: the C tick (in C, clock_gettime; n_threads 1 and 2) and
+    FOMController.control.  Recorded, not asserted (machine-dependent)."""
     report = {}
     for name, (settings, ticks, _) in runs.items():
-        c = CFOMController(settings=settings)
-        c_t = c.time_ticks(ticks, repeats=3)
+        c_t = {}
+        for nt in (1, 2):
+            with CFOMController(settings=settings, n_threads=nt) as c:
+                c_t[nt] = c.time_ticks(ticks, repeats=3)
+            assert np.all(c_t[nt] > 0) and np.all(np.isfinite(c_t[nt]))
         py_t = python_tick_times(ticks, SliderParams(), settings, repeats=1)
-        report[name] = {"c_ms": stats_ms(c_t), "python_ms": stats_ms(py_t)}
-        assert np.all(c_t > 0) and np.all(np.isfinite(c_t))
+        report[name] = {"c_ms": stats_ms(c_t[1]), "c_2_threads_ms": stats_ms(c_t[2]), "python_ms": stats_ms(py_t)}
     out = controller_codegen.default_dir() / "tick_times.json"
     out.write_text(json.dumps(report, indent=2) + "\n")
     for name, r in report.items():
         print(f"\n{name}: C tick median {r['c_ms']['median']:.3f} ms, p99 {r['c_ms']['p99']:.3f} ms; "
+              f"2 threads median {r['c_2_threads_ms']['median']:.3f} ms, p99 {r['c_2_threads_ms']['p99']:.3f} ms; "
               f"Python tick median {r['python_ms']['median']:.3f} ms, p99 {r['python_ms']['p99']:.3f} ms")
 
 

@@ -12,12 +12,18 @@
  *   4. FOMController.control: the solved family of lowest cost, the plan clipped to the
  *      input bounds, or the fallback.
  *
+ * Step 3 runs per family on the family's own workspace and pscg_fom_family_work (gathers,
+ * result, polish scratch); with n_threads >= 2 the families are solved by the calling
+ * thread and a pool of worker threads (section 5), started at init, woken per tick.
+ *
  * The settings h, bounds and p_y_max are not baked into the tables: the linearisation
  * blocks A, B, F are multiplied by h in the buffer (the tables carry -1 / +1 where
  * qp.py has -h / +h; the products are bit-identical), and the bounds sit in a settings
  * block at the end of the buffer.
  */
+#define _POSIX_C_SOURCE 200112L /* pthreads under -std=c99 */
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 #include "pscg_fom_internal.h"
@@ -38,7 +44,7 @@ typedef char pscg_fom_check_float[(sizeof(OSQPFloat) == sizeof(double)) ? 1 : -1
 #define NU PSCG_NU
 #define T PSCG_FOM_TERMS
 
-/* The one struct that may use the (global) OSQP workspaces.  Written by init only. */
+/* The one struct that may use the (global) OSQP workspaces.  Written by init and free only. */
 static const pscg_fom *pscg_fom_owner = NULL;
 
 void pscg_fom_default_settings(pscg_fom_settings *s) {
@@ -52,6 +58,7 @@ void pscg_fom_default_settings(pscg_fom_settings *s) {
   s->p_y_max = PSCG_FOM_DEFAULT_P_Y_MAX;
   s->epsilon = PSCG_FOM_DEFAULT_EPSILON;
   for (i = 0; i < PSCG_NSLIDER; ++i) s->slider[i] = slider[i];
+  s->n_threads = 1;
 }
 
 
@@ -66,34 +73,14 @@ static int settings_ok(const pscg_fom_settings *s) {
   if (!isfinite(s->epsilon) || !(s->epsilon >= 0)) return 0;
   for (i = 0; i < PSCG_NSLIDER; ++i)
     if (!isfinite(s->slider[i]) || !(s->slider[i] > 0)) return 0;
+  if (s->n_threads < 1 || s->n_threads > PSCG_FOM_NFAM) return 0;
   return 1;
 }
 
 int pscg_fom_set_settings(pscg_fom *c, const pscg_fom_settings *s) {
   if (!c || !s) return PSCG_FOM_EARG;
-  if (!settings_ok(s)) return PSCG_FOM_ESETTINGS;
+  if (!settings_ok(s) || s->n_threads != c->settings.n_threads) return PSCG_FOM_ESETTINGS;
   c->settings = *s;
-  return PSCG_FOM_OK;
-}
-
-int pscg_fom_init(pscg_fom *c, const pscg_fom_settings *s) {
-  pscg_fom_settings d;
-  int f;
-  if (!c) return PSCG_FOM_EARG;
-  if (!s) {
-    pscg_fom_default_settings(&d);
-    s = &d;
-  }
-  if (!settings_ok(s)) return PSCG_FOM_ESETTINGS;
-  memset(c, 0, sizeof *c);
-  c->settings = *s;
-  /* As after osqp_setup: iterates at zero, rho at its initial value (re-factorises). */
-  for (f = 0; f < PSCG_FOM_NFAM; ++f) {
-    OSQPSolver *sv = pscg_fom_families[f].solver;
-    osqp_cold_start(sv);
-    if (osqp_update_rho(sv, PSCG_FOM_OSQP_RHO) != 0) return PSCG_FOM_EOSQP;
-  }
-  pscg_fom_owner = c;
   return PSCG_FOM_OK;
 }
 
@@ -156,10 +143,12 @@ static double clip_inf(double v) {
   return v < -PSCG_FOM_INFTY ? -PSCG_FOM_INFTY : (v > PSCG_FOM_INFTY ? PSCG_FOM_INFTY : v);
 }
 
-static void gather(pscg_fom *c, const pscg_fom_family *F) {
+static void gather(pscg_fom *c, int f) {
+  const pscg_fom_family *F = &pscg_fom_families[f];
+  pscg_fom_family_work *fw = &c->fam[f];
   const double *b = c->buf;
   int j, k;
-  for (j = 0; j < F->nnz_a; ++j) c->Ax[j] = F->a_c[j] * b[F->a_i[j]] + F->a_c0[j];
+  for (j = 0; j < F->nnz_a; ++j) fw->Ax[j] = F->a_c[j] * b[F->a_i[j]] + F->a_c0[j];
   for (j = 0; j < F->m; ++j) {
     const double *lc = F->l_c + T * j, *uc = F->u_c + T * j;
     const int *li = F->l_i + T * j, *ui = F->u_i + T * j;
@@ -177,8 +166,8 @@ static void gather(pscg_fom *c, const pscg_fom_family *F) {
       up += uc[k] * b[ui[k]];
     }
 #endif
-    c->l[j] = clip_inf(lo + F->l_c0[j]);
-    c->u[j] = clip_inf(up + F->u_c0[j]);
+    fw->l[j] = clip_inf(lo + F->l_c0[j]);
+    fw->u[j] = clip_inf(up + F->u_c0[j]);
   }
 }
 
@@ -206,17 +195,17 @@ static void csc_mtv(const OSQPCscMatrix *M, const double *x, double *y) {
 }
 
 /* Solve the factorised reduced system in place (b in unpermuted reduced order). */
-static void kkt_solve(pscg_fom *c, int nk, double *b) {
+static void kkt_solve(pscg_fom_family_work *c, int nk, double *b) {
   int i;
   for (i = 0; i < nk; ++i) c->perm_tmp[c->rpos[i]] = b[i];
   QDLDL_solve(nk, c->Lp, c->Li, c->Lx, c->Dinv, c->perm_tmp);
   for (i = 0; i < nk; ++i) b[i] = c->perm_tmp[c->rpos[i]];
 }
 
-/* OSQP's polish() on the scaled problem of solver s.  On success the polished (x, z, y)
- * replace the iterates, info->obj_val / prim_res / dual_res and the solution, as in
- * OSQP.  Returns PSCG_FOM_POLISH_*. */
-static int polish(pscg_fom *c, const pscg_fom_family *F, OSQPSolver *s) {
+/* OSQP's polish() on the scaled problem of solver s, in the scratch c of its family.  On
+ * success the polished (x, z, y) replace the iterates, info->obj_val / prim_res /
+ * dual_res and the solution, as in OSQP.  Returns PSCG_FOM_POLISH_*. */
+static int polish(pscg_fom_family_work *c, const pscg_fom_family *F, OSQPSolver *s) {
   OSQPWorkspace *w = s->work;
   OSQPInfo *info = s->info;
   const OSQPSettings *st = s->settings;
@@ -344,30 +333,185 @@ static int polish(pscg_fom *c, const pscg_fom_family *F, OSQPSolver *s) {
 }
 
 /* ---------------------------------------------------------------- 3. one family */
-static int solve_family(pscg_fom *c, int f, pscg_fom_result *r) {
+/* Update, solve and polish family f from its gathers; writes only c->fam[f] and the
+ * family's workspace (so families may run in different threads at once). */
+static void solve_family(pscg_fom *c, int f) {
   const pscg_fom_family *F = &pscg_fom_families[f];
+  pscg_fom_family_work *fw = &c->fam[f];
   OSQPSolver *s = F->solver;
   int j;
-  r->cost[f] = NAN;
-  r->iterations[f] = 0;
-  r->polish[f] = PSCG_FOM_POLISH_NOT_PERFORMED;
-  gather(c, F);
-  if (osqp_update_data_vec(s, NULL, c->l, c->u) != 0) {
-    r->status[f] = -1;
-    return 0;
+  fw->solved = 0;
+  fw->cost = NAN;
+  fw->iterations = 0;
+  fw->polish = PSCG_FOM_POLISH_NOT_PERFORMED;
+  if (osqp_update_data_vec(s, NULL, fw->l, fw->u) != 0) {
+    fw->status = -1;
+    return;
   }
-  if (osqp_update_data_mat(s, NULL, NULL, 0, c->Ax, NULL, F->nnz_a) != 0) {
-    r->status[f] = -2;
-    return 0;
+  if (osqp_update_data_mat(s, NULL, NULL, 0, fw->Ax, NULL, F->nnz_a) != 0) {
+    fw->status = -2;
+    return;
   }
   osqp_solve(s);
-  r->status[f] = (int)s->info->status_val;
-  r->iterations[f] = (int)s->info->iter;
-  if (s->info->status_val != OSQP_SOLVED) return 0;
-  if (PSCG_FOM_POLISHING) r->polish[f] = polish(c, F, s);
-  r->cost[f] = s->info->obj_val;
-  for (j = 0; j < NZ; ++j) c->z[f][j] = s->solution->x[j];
-  return 1;
+  fw->status = (int)s->info->status_val;
+  fw->iterations = (int)s->info->iter;
+  if (s->info->status_val != OSQP_SOLVED) return;
+  if (PSCG_FOM_POLISHING) fw->polish = polish(fw, F, s);
+  fw->cost = s->info->obj_val;
+  for (j = 0; j < NZ; ++j) fw->z[j] = s->solution->x[j];
+  fw->solved = 1;
+}
+
+/* ---------------------------------------------------------------- 5. the worker pool */
+/* One pool per copy of this code (as the OSQP workspaces): n_threads - 1 workers, started
+ * by pscg_fom_init, joined by pscg_fom_free.  A tick publishes its controller and bumps
+ * `gen` under the mutex; the calling thread and the woken workers then take families
+ * (`next`) one at a time until none is left; the calling thread waits until `finished`
+ * counts them all.  Every shared member below is read and written under `mu` only (the
+ * mutex orders the gathers before the solves and the solves before the choice); the
+ * members after the comment belong to the controlling thread. */
+typedef struct {
+  pthread_mutex_t mu;
+  pthread_cond_t go;   /* workers: a new tick (or quit) */
+  pthread_cond_t done; /* the calling thread: every family finished */
+  unsigned long gen;   /* ticks published */
+  int quit, next, finished;
+  pscg_fom *job;       /* the controller of the tick in progress */
+  /* controlling thread only */
+  int active, nworkers;
+  pthread_t th[PSCG_FOM_NFAM > 1 ? PSCG_FOM_NFAM - 1 : 1];
+  int id[PSCG_FOM_NFAM > 1 ? PSCG_FOM_NFAM - 1 : 1]; /* the workers' numbers, 1.. */
+} pscg_fom_pool;
+
+static pscg_fom_pool pool; /* zero: not started */
+
+/* With pool.mu held: solve families while any is left (unlocked during each solve);
+ * thread: 0 the calling thread, 1.. a worker. */
+static void take_families(int thread) {
+  while (pool.next < PSCG_FOM_NFAM) {
+    int f = pool.next++;
+    pscg_fom *c = pool.job;
+    pthread_mutex_unlock(&pool.mu);
+    c->fam[f].thread = thread;
+    solve_family(c, f);
+    pthread_mutex_lock(&pool.mu);
+    if (++pool.finished == PSCG_FOM_NFAM) pthread_cond_signal(&pool.done);
+  }
+}
+
+static void *worker(void *arg) {
+  unsigned long seen = 0; /* gen is 0 when the pool starts */
+  const int thread = *(const int *)arg;
+  pthread_mutex_lock(&pool.mu);
+  for (;;) {
+    while (!pool.quit && pool.gen == seen) pthread_cond_wait(&pool.go, &pool.mu);
+    if (pool.quit) break;
+    seen = pool.gen;
+    take_families(thread);
+  }
+  pthread_mutex_unlock(&pool.mu);
+  return NULL;
+}
+
+static void pool_stop(void) {
+  int i;
+  if (!pool.active) return;
+  pthread_mutex_lock(&pool.mu);
+  pool.quit = 1;
+  pthread_cond_broadcast(&pool.go);
+  pthread_mutex_unlock(&pool.mu);
+  for (i = 0; i < pool.nworkers; ++i) pthread_join(pool.th[i], NULL);
+  pthread_cond_destroy(&pool.done);
+  pthread_cond_destroy(&pool.go);
+  pthread_mutex_destroy(&pool.mu);
+  pool.active = 0;
+  pool.nworkers = 0;
+}
+
+static int pool_start(int nworkers) {
+  int i;
+  if (pthread_mutex_init(&pool.mu, NULL) != 0) return -1;
+  if (pthread_cond_init(&pool.go, NULL) != 0) {
+    pthread_mutex_destroy(&pool.mu);
+    return -1;
+  }
+  if (pthread_cond_init(&pool.done, NULL) != 0) {
+    pthread_cond_destroy(&pool.go);
+    pthread_mutex_destroy(&pool.mu);
+    return -1;
+  }
+  pool.gen = 0;
+  pool.quit = 0;
+  pool.next = pool.finished = PSCG_FOM_NFAM;
+  pool.job = NULL;
+  pool.nworkers = 0;
+  pool.active = 1;
+  for (i = 0; i < nworkers; ++i) {
+    pool.id[i] = i + 1;
+    if (pthread_create(&pool.th[i], NULL, worker, &pool.id[i]) != 0) {
+      pool_stop();
+      return -1;
+    }
+    pool.nworkers++;
+  }
+  return 0;
+}
+
+/* Solve every family: in this thread, or with the pool's workers. */
+static void solve_all(pscg_fom *c) {
+  int f;
+  if (!pool.active || pool.nworkers == 0) {
+    for (f = 0; f < PSCG_FOM_NFAM; ++f) {
+      c->fam[f].thread = 0;
+      solve_family(c, f);
+    }
+    return;
+  }
+  pthread_mutex_lock(&pool.mu);
+  pool.job = c;
+  pool.next = 0;
+  pool.finished = 0;
+  pool.gen++;
+  pthread_cond_broadcast(&pool.go);
+  take_families(0);
+  while (pool.finished < PSCG_FOM_NFAM) pthread_cond_wait(&pool.done, &pool.mu);
+  pool.job = NULL;
+  pthread_mutex_unlock(&pool.mu);
+}
+
+int pscg_fom_init(pscg_fom *c, const pscg_fom_settings *s) {
+  pscg_fom_settings d;
+  int f, nworkers;
+  if (!c) return PSCG_FOM_EARG;
+  if (!s) {
+    pscg_fom_default_settings(&d);
+    s = &d;
+  }
+  if (!settings_ok(s)) return PSCG_FOM_ESETTINGS;
+  nworkers = s->n_threads - 1;
+  if (pool.active && pool.nworkers != nworkers) pool_stop(); /* idle: no tick runs */
+  memset(c, 0, sizeof *c);
+  c->settings = *s;
+  /* As after osqp_setup: iterates at zero, rho at its initial value (re-factorises). */
+  for (f = 0; f < PSCG_FOM_NFAM; ++f) {
+    OSQPSolver *sv = pscg_fom_families[f].solver;
+    osqp_cold_start(sv);
+    if (osqp_update_rho(sv, PSCG_FOM_OSQP_RHO) != 0) return PSCG_FOM_EOSQP;
+  }
+  if (nworkers > 0 && !pool.active && pool_start(nworkers) != 0) {
+    pscg_fom_owner = NULL; /* the workspaces were reset: no struct may tick them */
+    return PSCG_FOM_ETHREAD;
+  }
+  pscg_fom_owner = c;
+  return PSCG_FOM_OK;
+}
+
+int pscg_fom_free(pscg_fom *c) {
+  if (!c) return PSCG_FOM_EARG;
+  if (c != pscg_fom_owner) return PSCG_FOM_EOWNER;
+  pool_stop();
+  pscg_fom_owner = NULL;
+  return PSCG_FOM_OK;
 }
 
 /* ---------------------------------------------------------------- 4. the tick */
@@ -392,8 +536,16 @@ int pscg_fom_tick(pscg_fom *c, const double *x0, const double *Xs, const double 
   hi[0] = s->v_n_max;
   hi[1] = s->v_t_max;
   c->ticks++;
-  for (f = 0; f < PSCG_FOM_NFAM; ++f) {
-    if (!solve_family(c, f, r)) {
+  for (f = 0; f < PSCG_FOM_NFAM; ++f) gather(c, f);
+  solve_all(c);
+  for (f = 0; f < PSCG_FOM_NFAM; ++f) { /* in family order, whichever thread solved it */
+    const pscg_fom_family_work *fw = &c->fam[f];
+    r->cost[f] = fw->cost;
+    r->status[f] = fw->status;
+    r->iterations[f] = fw->iterations;
+    r->polish[f] = fw->polish;
+    if (fw->thread) c->worker_solves++;
+    if (!fw->solved) {
       c->family_failures[f]++;
       continue;
     }
@@ -402,7 +554,7 @@ int pscg_fom_tick(pscg_fom *c, const double *x0, const double *Xs, const double 
   if (best >= 0) {
     for (n = 0; n < N; ++n)
       for (k = 0; k < NU; ++k) {
-        double v = Us[NU * n + k] + c->z[best][NX * N + NU * n + k];
+        double v = Us[NU * n + k] + c->fam[best].z[NX * N + NU * n + k];
         c->plan[NU * n + k] = v < lo[k] ? lo[k] : (v > hi[k] ? hi[k] : v);
       }
     c->have_plan = 1;

@@ -10,7 +10,8 @@
  * bounds, else the slowest allowed push straight on.
  *
  * Memory: everything lives in the pscg_fom struct the caller provides (static, stack or
- * heap; its size is sizeof(pscg_fom)); nothing is allocated, here or in OSQP.
+ * heap; its size is sizeof(pscg_fom)); nothing is allocated, here or in OSQP (with
+ * n_threads >= 2 the C library allocates the worker threads' stacks, once, at init).
  *
  * Settings: pscg_fom_settings (h, the input and contact bounds, epsilon, the slider) may
  * change at run time (pscg_fom_init / pscg_fom_set_settings).  Fixed when the controller
@@ -21,6 +22,16 @@
  * so a program (one copy of this code) holds ONE controller: pscg_fom_init() claims the
  * workspaces for its struct and pscg_fom_tick() refuses any other.  Do not tick from two
  * threads at once.  (The model functions of pscg.h have no such restriction.)
+ *
+ * Parallel solves: with settings.n_threads = T >= 2, pscg_fom_init() starts T - 1 worker
+ * threads (POSIX threads, a pool held by this copy of the code, like the workspaces) and
+ * every tick solves the families concurrently: the calling thread linearises and gathers,
+ * then it and the workers take the families one by one (update + osqp_solve + polish of
+ * that family, each family with its own workspace and scratch), and the calling thread
+ * picks the winner when all are done.  Results are bit-identical to n_threads = 1 (the
+ * default: no thread, exactly the serial tick).  No thread is created and nothing is
+ * allocated per tick; pscg_fom_free() joins the workers (call it when done, e.g. before
+ * exit; the pool persists across pscg_fom_init() calls with the same n_threads).
  *
  * Units: positions m, angles rad, velocities m/s, h s.
  */
@@ -50,6 +61,7 @@ extern "C" {
 #define PSCG_FOM_EMODEL (-4)    /* the linearisation returned an error */
 #define PSCG_FOM_EOSQP (-5)     /* OSQP could not reset a workspace (init) */
 #define PSCG_FOM_EOWNER (-6)    /* another pscg_fom struct owns the OSQP workspaces */
+#define PSCG_FOM_ETHREAD (-7)   /* the worker threads could not be started (init) */
 
 /* pscg_fom_result.fallback */
 #define PSCG_FOM_FALLBACK_NONE 0
@@ -69,6 +81,9 @@ typedef struct {
   double p_y_max;  /* m: |p_y| <= p_y_max over the horizon, > 0 (keep it <= b / 2) */
   double epsilon;  /* m/s: margin of the strict sliding inequalities, >= 0 */
   double slider[PSCG_NSLIDER]; /* [c m, mu_p, a m], all > 0 */
+  int n_threads;   /* threads solving the families, 1..PSCG_FOM_NFAM (1: serial, no thread
+                    * started); read by pscg_fom_init only: pscg_fom_set_settings refuses
+                    * another value */
 } pscg_fom_settings;
 
 typedef struct {
@@ -81,17 +96,14 @@ typedef struct {
   int polish[PSCG_FOM_NFAM];              /* PSCG_FOM_POLISH_* */
 } pscg_fom_result;
 
-/* The controller's memory.  Treat the members as private. */
+/* One family's QP data, result and polish scratch: written only by the thread solving
+ * that family during a tick.  Treat the members as private. */
 typedef struct {
-  pscg_fom_settings settings;
-  double buf[PSCG_FOM_BUF_N];                    /* the data buffer of the gathers */
-  double X[PSCG_NX * PSCG_FOM_N], U[PSCG_NU * PSCG_FOM_N];
-  double w[PSCG_FOM_LIN_SZ_W];                   /* work array of the linearisation */
-  double Ax[PSCG_FOM_NNZA_MAX], l[PSCG_FOM_M_MAX], u[PSCG_FOM_M_MAX];
-  double z[PSCG_FOM_NFAM][PSCG_FOM_NZ];          /* each family's solution */
-  double plan[PSCG_NU * PSCG_FOM_N];             /* absolute inputs of the last plan */
-  int have_plan, plan_step;
-  long ticks, fallbacks, family_failures[PSCG_FOM_NFAM];
+  double Ax[PSCG_FOM_NNZA_MAX], l[PSCG_FOM_M_MAX], u[PSCG_FOM_M_MAX]; /* the gathers */
+  double z[PSCG_FOM_NZ];                         /* the solution */
+  double cost;
+  int solved, status, iterations, polish;
+  int thread;                                    /* who solved it: 0 the caller, 1.. a worker */
   /* polishing: the reduced KKT system and its LDL' factors */
   int active[PSCG_FOM_M_MAX], red[PSCG_FOM_M_MAX], newpos[PSCG_FOM_KKT_MAX], rpos[PSCG_FOM_KKT_MAX];
   PSCG_FOM_INT Kp[PSCG_FOM_KKT_MAX + 1], Ki[PSCG_FOM_KKTNZ_MAX];
@@ -103,14 +115,36 @@ typedef struct {
   double fwork[PSCG_FOM_KKT_MAX], rhs[PSCG_FOM_KKT_MAX], sol[PSCG_FOM_KKT_MAX], dsol[PSCG_FOM_KKT_MAX];
   double perm_tmp[PSCG_FOM_KKT_MAX];
   double xs[PSCG_FOM_NZ], zs[PSCG_FOM_M_MAX], ys[PSCG_FOM_M_MAX], vn[PSCG_FOM_NZ], vm[PSCG_FOM_M_MAX];
+} pscg_fom_family_work;
+
+/* The controller's memory.  Treat the members as private. */
+typedef struct {
+  pscg_fom_settings settings;
+  double buf[PSCG_FOM_BUF_N];                    /* the data buffer of the gathers */
+  double X[PSCG_NX * PSCG_FOM_N], U[PSCG_NU * PSCG_FOM_N];
+  double w[PSCG_FOM_LIN_SZ_W];                   /* work array of the linearisation */
+  double plan[PSCG_NU * PSCG_FOM_N];             /* absolute inputs of the last plan */
+  int have_plan, plan_step;
+  long ticks, fallbacks, family_failures[PSCG_FOM_NFAM];
+  long worker_solves;                            /* family solves done by worker threads */
+  pscg_fom_family_work fam[PSCG_FOM_NFAM];       /* per family: one thread writes each */
 } pscg_fom;
 
 /* The settings the controller was generated with. */
 PSCG_FOM_API void pscg_fom_default_settings(pscg_fom_settings *s);
 
 /* Validate s (NULL: the defaults), reset the OSQP workspaces (cold start, initial rho)
- * and claim them for c.  Returns PSCG_FOM_OK or an error code; c is unusable on error. */
+ * and claim them for c; with s->n_threads >= 2, start the worker threads (or keep the
+ * running ones when their number is right).  Returns PSCG_FOM_OK or an error code; c is
+ * unusable on error. */
 PSCG_FOM_API int pscg_fom_init(pscg_fom *c, const pscg_fom_settings *s);
+
+/* Release c: join the worker threads (if any) and give up the OSQP workspaces.  Call it
+ * once when done with the controller (also when n_threads = 1: harmless); afterwards c
+ * ticks no more (PSCG_FOM_EOWNER) until pscg_fom_init.  Returns PSCG_FOM_OK, or
+ * PSCG_FOM_EOWNER (nothing done) when c does not own the workspaces.  Not concurrently
+ * with pscg_fom_tick. */
+PSCG_FOM_API int pscg_fom_free(pscg_fom *c);
 
 /* Change the run-time settings; they apply from the next tick. */
 PSCG_FOM_API int pscg_fom_set_settings(pscg_fom *c, const pscg_fom_settings *s);

@@ -1,13 +1,17 @@
 /* pscg_fom_harness.c: the C controller without Python.
  *
- *   pscg_fom_harness replay FILE [REPEATS]
+ *   pscg_fom_harness [--threads T] replay FILE [REPEATS]
  *       Replays the ticks of FILE (written by pushslider_cg.ccontroller.write_ticks) through
  *       one controller, prints one result line per tick, then replays them REPEATS times
  *       more (each from pscg_fom_init) and prints the tick time (median, p99, max).
- *   pscg_fom_harness line [DURATION]
+ *   pscg_fom_harness [--threads T] line [DURATION]
  *       The paper's straight-line experiment entirely in C: the hybrid plant (pscg_hybrid,
  *       RK4, 10 sub-steps per tick) pushed at 0.05 m/s, perturbed by [0, 0.01 m, 15 deg, 0]
  *       when x reaches 0.075 m; prints one line per tick and a summary.
+ *
+ * --threads T: the controller's n_threads (default 1: serial; 2..PSCG_FOM_NFAM: the families
+ * solved in parallel by a pool of T - 1 worker threads and the main thread).  The
+ * controller is released with pscg_fom_free before exit (the workers joined).
  *
  * FILE format (text): "pscg_fom_ticks N NTICKS", then "settings h v_n_min v_n_max v_t_max
  * p_y_max epsilon c mu_p a", then one line per tick: x0 (4), Xs (4 (N+1), column-major),
@@ -27,6 +31,7 @@
 #define NUS (PSCG_NU * N)
 
 static pscg_fom ctrl; /* the controller's memory: static, as on a microcontroller */
+static int n_threads = 1;
 
 static void print_result(long k, const pscg_fom_result *r) {
   int f;
@@ -81,6 +86,7 @@ static int replay(const char *path, int repeats) {
   s.slider[0] = st[6];
   s.slider[1] = st[7];
   s.slider[2] = st[8];
+  s.n_threads = n_threads;
   x0s = (double *)malloc(sizeof(double) * PSCG_NX * (size_t)(nticks + 1));
   Xss = (double *)malloc(sizeof(double) * NXS * (size_t)(nticks + 1));
   Uss = (double *)malloc(sizeof(double) * NUS * (size_t)(nticks + 1));
@@ -100,6 +106,7 @@ static int replay(const char *path, int repeats) {
     goto done;
   }
   for (k = 0; k < nticks; ++k) print_result(k, &res[k]);
+  printf("threads %d worker_solves %ld of %ld\n", n_threads, ctrl.worker_solves, (long)PSCG_FOM_NFAM * ctrl.ticks);
   if (repeats > 0 && nticks > 0) {
     err = pscg_fom_time_ticks(&ctrl, &s, nticks, x0s, Xss, Uss, repeats, times, NULL);
     if (err != PSCG_FOM_OK) {
@@ -165,6 +172,7 @@ static int line(double duration) {
   pscg_fom_result r;
   int k, n, i, err, ticks, lost = 0;
   pscg_fom_default_settings(&s);
+  s.n_threads = n_threads;
   if ((err = pscg_fom_init(&ctrl, &s)) != PSCG_FOM_OK) {
     fprintf(stderr, "pscg_fom_init: %d\n", err);
     return 1;
@@ -197,14 +205,22 @@ static int line(double duration) {
       break;
     }
   }
-  printf("final t %.17g x %.17g %.17g %.17g %.17g perturbed_at %.17g contact_lost %d fallbacks %ld\n", ticks * s.h,
-         x[0], x[1], x[2], x[3], perturbed_at, lost, ctrl.fallbacks);
+  printf("final t %.17g x %.17g %.17g %.17g %.17g perturbed_at %.17g contact_lost %d fallbacks %ld threads %d "
+         "worker_solves %ld\n",
+         ticks * s.h, x[0], x[1], x[2], x[3], perturbed_at, lost, ctrl.fallbacks, n_threads, ctrl.worker_solves);
   return 0;
 }
 
 int main(int argc, char **argv) {
-  if (argc >= 3 && strcmp(argv[1], "replay") == 0) return replay(argv[2], argc > 3 ? atoi(argv[3]) : 0);
-  if (argc >= 2 && strcmp(argv[1], "line") == 0) return line(argc > 2 ? atof(argv[2]) : 6.0);
-  fprintf(stderr, "usage: %s replay FILE [REPEATS] | %s line [DURATION]\n", argv[0], argv[0]);
-  return 2;
+  int rc = 2;
+  if (argc >= 3 && strcmp(argv[1], "--threads") == 0) {
+    n_threads = atoi(argv[2]);
+    argc -= 2;
+    argv += 2;
+  }
+  if (argc >= 3 && strcmp(argv[1], "replay") == 0) rc = replay(argv[2], argc > 3 ? atoi(argv[3]) : 0);
+  else if (argc >= 2 && strcmp(argv[1], "line") == 0) rc = line(argc > 2 ? atof(argv[2]) : 6.0);
+  else fprintf(stderr, "usage: pscg_fom_harness [--threads T] replay FILE [REPEATS] | line [DURATION]\n");
+  pscg_fom_free(&ctrl); /* joins the worker threads (PSCG_FOM_EOWNER when never initialised: harmless) */
+  return rc;
 }
