@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .disturbances import DisturbanceSettings
-from .params import MPCSettings, SliderParams
+from .params import MPCSettings, SliderParams, settings_from_dict
 from .scenarios import SCENARIO_KEYS, SCENARIOS, make_scenario
 
 if sys.version_info >= (3, 11):
@@ -63,14 +63,7 @@ class RunConfig:
     def mpc_settings(self) -> MPCSettings:
         d = dict(_SCENARIO_MPC_DEFAULTS.get(self.scenario_name, {}))
         d.update(self.mpc)
-        known = set(MPCSettings.__dataclass_fields__)
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ValueError(f"[mpc] unknown key(s) {unknown}; known: {sorted(known)}")
-        try:
-            return MPCSettings(**d)
-        except ValueError as e:
-            raise ValueError(f"mpc.{e}") from None
+        return settings_from_dict(MPCSettings, d, "mpc")
 
     def disturbance_settings(self) -> DisturbanceSettings:
         return DisturbanceSettings.from_dict(self.disturbance, "disturbance")

@@ -19,11 +19,11 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
-from .params import check_finite
+from .params import check_finite, settings_from_dict, settings_to_dict
 
 __all__ = ["DisturbanceSettings", "Disturbance"]
 
@@ -82,19 +82,11 @@ class DisturbanceSettings:
         return bool(any(self.noise_std) or self.delay_ticks or self.pushes_rate_hz)
 
     @classmethod
-    def from_dict(cls, d: dict | None, where: str = "disturbance") -> "DisturbanceSettings":
-        d = dict(d or {})
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ValueError(f"[{where}] unknown key(s) {unknown}; known: {sorted(known)}")
-        try:
-            return cls(**d)
-        except ValueError as e:
-            raise ValueError(f"{where}.{e}") from None
+    def from_dict(cls, d: dict | None, where: str = "disturbance"):
+        return settings_from_dict(cls, d, where)
 
     def to_dict(self) -> dict:
-        return {f.name: (list(v) if isinstance(v := getattr(self, f.name), tuple) else v) for f in fields(self)}
+        return settings_to_dict(self)
 
     def start(self, h: float, duration: float) -> "Disturbance":
         """A fresh disturbance process for one run of the given period and duration."""

@@ -57,7 +57,7 @@ from __future__ import annotations
 
 import contextlib
 import time
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
@@ -67,7 +67,7 @@ from . import native
 from .families import paper_families, schedule_label
 from .fom import ControlResult, FOMController, check_nominal, check_state
 from .model import MODES, NMODES, NU, NX
-from .params import MPCSettings, SliderParams, check_finite, check_positive
+from .params import MPCSettings, SliderParams, check_finite, check_positive, settings_from_dict, settings_to_dict
 from .qp import HorizonData, QPTemplate, cost_matrix, parse_schedule, unpack
 from .solvers import make_solver
 
@@ -188,19 +188,11 @@ class MIQPSettings:
         return self.blocks
 
     @classmethod
-    def from_dict(cls, d: dict | None, where: str = "miqp") -> "MIQPSettings":
-        d = dict(d or {})
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ValueError(f"{where}: unknown key(s) {unknown}; known keys are {sorted(known)}")
-        try:
-            return cls(**d)
-        except ValueError as e:
-            raise ValueError(f"{where}.{e}") from None
+    def from_dict(cls, d: dict | None, where: str = "miqp"):
+        return settings_from_dict(cls, d, where)
 
     def to_dict(self) -> dict:
-        return {f.name: (list(v) if isinstance(v := getattr(self, f.name), tuple) else v) for f in fields(self)}
+        return settings_to_dict(self)
 
 
 class _Null:

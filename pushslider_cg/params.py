@@ -48,6 +48,27 @@ def check_positive(name: str, value) -> float:
     return v
 
 
+def settings_from_dict(cls, d: dict | None, where: str):
+    """Build the settings dataclass ``cls`` from a config section; unknown keys and invalid
+    values give a ValueError naming the section and the field."""
+    d = dict(d or {})
+    known = {f.name for f in fields(cls)}
+    unknown = sorted(set(d) - known)
+    if unknown:
+        raise ValueError(f"[{where}] unknown key(s) {unknown}; known: {sorted(known)}")
+    try:
+        return cls(**d)
+    except ValueError as e:
+        raise ValueError(f"{where}.{e}") from None
+    except TypeError as e:  # e.g. a value of the wrong kind reaching a comparison
+        raise ValueError(f"[{where}] {e}") from None
+
+
+def settings_to_dict(obj) -> dict:
+    """A settings dataclass as plain values (tuples as lists), for JSON and --print-config."""
+    return {f.name: (list(v) if isinstance(v := getattr(obj, f.name), tuple) else v) for f in fields(obj)}
+
+
 def mean_radius_rectangle(a: float, b: float) -> float:
     """Mean distance |r| from the centre over an a x b rectangle (uniform pressure).
 
@@ -220,4 +241,4 @@ class MPCSettings:
         return np.array([self.v_n_max, self.v_t_max])
 
     def to_dict(self) -> dict:
-        return {f.name: (list(v) if isinstance(v := getattr(self, f.name), tuple) else v) for f in fields(self)}
+        return settings_to_dict(self)
