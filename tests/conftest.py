@@ -3,6 +3,8 @@ import pytest
 
 from pushslider_cg import model
 from pushslider_cg.params import SliderParams
+from pushslider_cg.solvers import QPResult
+from pushslider_cg.solvers.base import QPSolver
 
 
 @pytest.fixture(scope="session")
@@ -23,3 +25,16 @@ def line_nominal(t0: float, N: int, h: float, v: float = 0.05):
     Us = np.zeros((2, N))
     Us[0] = v
     return Xs, Us
+
+
+class FailingSolver(QPSolver):
+    """A test double: reports every solve as failed."""
+
+    def setup(self, *a):
+        pass
+
+    def update(self, *a):
+        pass
+
+    def solve(self):
+        return QPResult(False, "primal infeasible (injected)", None, float("nan"), 0, 0.0)

@@ -218,7 +218,7 @@ def test_errors_are_reported(runs):
     x0, Xs, Us = ticks[0]
     with pytest.raises(ValueError, match="finite"):
         c.control([0, 0, np.nan, 0], Xs, Us)
-    lib, P = c._lib, ctypes.POINTER(ctypes.c_double)
+    lib = c._lib
     bad = np.array([0, 0, np.nan, 0.0])
     Xf, Uf = np.ascontiguousarray(Xs.ravel(order="F")), np.ascontiguousarray(Us.ravel(order="F"))
     r = c._Result()
@@ -318,7 +318,7 @@ def test_thread_count_is_validated_and_the_pool_is_released(runs):
     before = count()
     c = CFOMController(n_threads=3)
     assert count() - before == (2 if tasks.exists() else 0)  # two workers, started at init
-    lib, P = c._lib, ctypes.POINTER(ctypes.c_double)
+    lib = c._lib
     s = c._csettings.__class__.from_buffer_copy(c._csettings)
     s.n_threads = 2
     assert lib.pscg_fom_set_settings(c._mem, ctypes.byref(s)) == -3  # n_threads is for init only

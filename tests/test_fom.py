@@ -2,13 +2,12 @@
 import numpy as np
 import pytest
 
-from conftest import line_nominal
+from conftest import FailingSolver, line_nominal
 from pushslider_cg import plant, scenarios, simulate
 from pushslider_cg.fom import FOMController
 from pushslider_cg.model import MODE_CONE_ROWS, MODES
 from pushslider_cg.params import MPCSettings
 from pushslider_cg.solvers import QPResult
-from pushslider_cg.solvers.base import QPSolver
 
 N, H = 35, 0.03
 
@@ -122,19 +121,6 @@ def test_osqp_and_clarabel_agree_on_u0(scenario):
         else:  # near-ties between families are allowed to differ; their costs must agree
             assert ra.costs[ra.family] == pytest.approx(rb.costs[rb.family], rel=1e-3)
     assert len(states) > 20
-
-
-class FailingSolver(QPSolver):
-    """A test double: reports every solve as failed."""
-
-    def setup(self, *a):
-        pass
-
-    def update(self, *a):
-        pass
-
-    def solve(self):
-        return QPResult(False, "primal infeasible (injected)", None, float("nan"), 0, 0.0)
 
 
 def test_one_failing_family_is_skipped_and_counted():

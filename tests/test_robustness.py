@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from conftest import line_nominal
+from conftest import FailingSolver, line_nominal
 from pushslider_cg import run, scenarios, simulate
 from pushslider_cg.disturbances import DisturbanceSettings
 from pushslider_cg.fom import FOMController
@@ -221,19 +221,6 @@ def test_substeps_must_be_a_positive_integer():
 
 
 # ---- solver faults ----------------------------------------------------------------------
-class FailingSolver(QPSolver):
-    """A test double: reports every solve as failed."""
-
-    def setup(self, *a):
-        pass
-
-    def update(self, *a):
-        pass
-
-    def solve(self):
-        return QPResult(False, "primal infeasible (injected)", None, float("nan"), 0, 0.0)
-
-
 class NotSolvedButTempting(FailingSolver):
     """Returns a point and the lowest cost of all, with a status other than solved."""
 
