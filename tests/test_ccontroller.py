@@ -218,7 +218,7 @@ def test_errors_are_reported(runs):
     x0, Xs, Us = ticks[0]
     with pytest.raises(ValueError, match="finite"):
         c.control([0, 0, np.nan, 0], Xs, Us)
-    lib = c._lib
+    lib, P = c._lib, ctypes.POINTER(ctypes.c_double)
     bad = np.array([0, 0, np.nan, 0.0])
     Xf, Uf = np.ascontiguousarray(Xs.ravel(order="F")), np.ascontiguousarray(Us.ravel(order="F"))
     r = c._Result()
