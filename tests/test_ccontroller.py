@@ -12,6 +12,7 @@
 * the C tick time next to the Python tick time, measured on the same ticks.
 """
 import ctypes
+import gc
 import json
 import re
 import shutil
@@ -313,34 +314,41 @@ def test_thread_count_is_validated_and_the_pool_is_released(runs):
     for bad in (0, 4, 1.5):
         with pytest.raises(ValueError, match="n_threads"):
             CFOMController(n_threads=bad)
-    tasks = Path("/proc/self/task")
-    count = (lambda: len(list(tasks.iterdir()))) if tasks.exists() else (lambda: 0)
-    before = count()
-    c = CFOMController(n_threads=3)
-    assert count() - before == (2 if tasks.exists() else 0)  # two workers, started at init
-    lib = c._lib
-    s = c._csettings.__class__.from_buffer_copy(c._csettings)
-    s.n_threads = 2
-    assert lib.pscg_fom_set_settings(c._mem, ctypes.byref(s)) == -3  # n_threads is for init only
-    s.n_threads = 4
-    assert lib.pscg_fom_init(c._mem, ctypes.byref(s)) == -3
-    x0, Xs, Us = runs["line"][1][45]
-    u = c.control(x0, Xs, Us).u
-    c.reset()  # same n_threads: the running pool is kept
-    assert count() - before == (2 if tasks.exists() else 0)
-    other = ctypes.create_string_buffer(c.struct_bytes)
-    assert lib.pscg_fom_free(other) == -6  # not the owner: nothing done
-    assert lib.pscg_fom_free(None) == -1
-    c.close()
-    assert count() == before  # joined
-    with pytest.raises(RuntimeError, match="closed"):
-        c.control(x0, Xs, Us)
-    c.close()  # idempotent
-    c.reset()  # reopens, restarts the pool
-    assert count() - before == (2 if tasks.exists() else 0)
-    assert np.array_equal(c.control(x0, Xs, Us).u, u)
-    del c
-    assert count() == before  # __del__ joins the workers
+    # Other tests' controllers (and their worker threads) must not be collected while we
+    # count threads: collect them now and keep the collector off until the end.
+    gc.collect()
+    gc.disable()
+    try:
+        tasks = Path("/proc/self/task")
+        count = (lambda: len(list(tasks.iterdir()))) if tasks.exists() else (lambda: 0)
+        before = count()
+        c = CFOMController(n_threads=3)
+        assert count() - before == (2 if tasks.exists() else 0)  # two workers, started at init
+        lib = c._lib
+        s = c._csettings.__class__.from_buffer_copy(c._csettings)
+        s.n_threads = 2
+        assert lib.pscg_fom_set_settings(c._mem, ctypes.byref(s)) == -3  # n_threads is for init only
+        s.n_threads = 4
+        assert lib.pscg_fom_init(c._mem, ctypes.byref(s)) == -3
+        x0, Xs, Us = runs["line"][1][45]
+        u = c.control(x0, Xs, Us).u
+        c.reset()  # same n_threads: the running pool is kept
+        assert count() - before == (2 if tasks.exists() else 0)
+        other = ctypes.create_string_buffer(c.struct_bytes)
+        assert lib.pscg_fom_free(other) == -6  # not the owner: nothing done
+        assert lib.pscg_fom_free(None) == -1
+        c.close()
+        assert count() == before  # joined
+        with pytest.raises(RuntimeError, match="closed"):
+            c.control(x0, Xs, Us)
+        c.close()  # idempotent
+        c.reset()  # reopens, restarts the pool
+        assert count() - before == (2 if tasks.exists() else 0)
+        assert np.array_equal(c.control(x0, Xs, Us).u, u)
+        del c
+        assert count() == before  # __del__ joins the workers
+    finally:
+        gc.enable()
 
 
 def test_c_tick_time_next_to_the_python_tick_time(runs, harness, tmp_path):
