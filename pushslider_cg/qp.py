@@ -21,7 +21,7 @@ with index arrays fixed at setup: a few numpy gathers per tick, no Python loop.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import scipy.sparse as sp
@@ -108,6 +108,7 @@ class _Affine:
     c0: np.ndarray
     c: np.ndarray
     idx: np.ndarray
+    _M: sp.csr_matrix | None = field(default=None, init=False, repr=False, compare=False)
 
     def matrix(self, n_buf: int) -> sp.csr_matrix:
         rows = np.repeat(np.arange(self.c0.size), self.c.shape[1])
@@ -116,10 +117,9 @@ class _Affine:
         return M
 
     def eval(self, buf: np.ndarray, out: np.ndarray) -> np.ndarray:
-        M = self.__dict__.get("_M")
-        if M is None or M.shape[1] != buf.size:
-            M = self.__dict__["_M"] = self.matrix(buf.size)
-        np.add(M @ buf, self.c0, out=out)
+        if self._M is None or self._M.shape[1] != buf.size:
+            self._M = self.matrix(buf.size)  # built once: the pattern never changes
+        np.add(self._M @ buf, self.c0, out=out)
         return out
 
 
