@@ -66,6 +66,11 @@ class RecordingController:
         return self.inner.control(x0, Xs, Us)
 
 
+def _left_face(log: "RunLog", x: np.ndarray, t: float) -> None:
+    log.contact_lost = True
+    log.stop("left_face", f"contact left the face (|p_y| = {abs(x[3]):.4f} m > b/2)", t)
+
+
 def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, progress=None,
                     disturbance=None) -> RunLog:
     """Simulate until the scenario is done, contact is lost, or its duration ends.
@@ -101,8 +106,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
             log.stop("targets_reached", "all targets reached")
             break
         if abs(x[3]) > half_face:  # e.g. a push or the scripted perturbation moved it off
-            log.contact_lost = True
-            log.stop("left_face", f"contact left the face (|p_y| = {abs(x[3]):.4f} m > b/2)", t)
+            _left_face(log, x, t)
             break
         x_meas = x if dist is None else dist.measure(x)
         if not np.all(np.isfinite(x_meas)):
@@ -129,8 +133,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
             log.stop("diverged", "state became non-finite", t + h)
             break
         if step.left_face:
-            log.contact_lost = True
-            log.stop("left_face", f"contact left the face (|p_y| = {abs(x[3]):.4f} m > b/2)", t + h)
+            _left_face(log, x, t + h)
             break
     log.final_state, log.final_t = x, (len(log.ticks)) * h
     if dist is not None:
