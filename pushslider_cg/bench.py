@@ -74,9 +74,13 @@ def bench_fom(name: str, make_ctrl, states, reps: int, warmup: int) -> tuple[lis
         for i, (x0, Xs, Us) in enumerate(states):
             keep = rep > 0 or i >= warmup
             dt_lin, _ = _timed(lambda: ctrl.data.fill(x0, Xs, Us))
-            dt_upd, _ = _timed(lambda: ctrl._group.update(ctrl.data))
+            # the QP data update, with the first-step check that decides which families are solved
+            dt_upd, possible = _timed(lambda: (ctrl._group.update(ctrl.data), ctrl.first_step_feasible())[1])
             per = {}
-            for k in ctrl.families:
+            for k, ok in zip(ctrl.families, possible):
+                if not ok:  # infeasible first step: not solved (FOMController.control)
+                    per[k] = 0.0
+                    continue
                 per[k], r = _timed(lambda k=k: ctrl.solve_family(k))
                 if keep:
                     iters.append(r.iterations)
@@ -105,8 +109,8 @@ def reference_tick(slider: SliderParams, settings: MPCSettings):
     """The straightforward tick: plain casadi.Function calls, QPs set up from scratch."""
     from . import model
     from .qp import HorizonData, QPTemplate
-    from .solvers import make_solver
     from .families import paper_families
+    from .fom import family_solver
 
     sx = model.functions()["pscg_linearize"].map("ref", "serial", settings.N, [2, 3], [])
     data = HorizonData(slider, settings)  # only its buffer layout is used
@@ -125,7 +129,7 @@ def reference_tick(slider: SliderParams, settings: MPCSettings):
         for name, sched in paper_families(settings.N).items():
             t = QPTemplate(sched, settings, data)  # pattern built from scratch
             t.update(data)
-            solver = make_solver("osqp", eps=settings.osqp_eps, polish=settings.osqp_polish)
+            solver = family_solver(settings, t)  # the same solver settings and units as the tick
             solver.setup(t.P, t.q, t.A(), t.l, t.u)
             r = solver.solve()
             if r.ok and (best is None or r.cost < best[1]):
@@ -231,17 +235,20 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
 def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list:
     """The whole tick in the generated C controller (OSQP code generation), timed in C:
     n_threads 1 and 2 (the family QPs solved in parallel by a pthread pool), with the
-    project's OSQP settings (fom-osqp-c*: eps 1e-5, polish) and with OSQP's own defaults
-    (fom-osqp-raw-c*: eps 1e-3, no polish; a second generated controller).  The replays of
+    project's OSQP settings (fom-osqp-c*: eps 1e-5, polish, unit-scaled QP), with OSQP's
+    default tolerances (fom-osqp-loose-c*: eps 1e-3, no polish, unit-scaled QP) and with
+    all of OSQP's defaults (fom-osqp-raw-c-2t: also OSQP's Ruiz scaling); one generated
+    controller per configuration.  The replays of
     the variants are interleaved (one replay of each in turn, each from pscg_fom_init) so
     that load changes hit all alike.  Every row also gives the first-input
     difference to the Python FOMController with the project's settings on the same ticks
     (du0_vs_fom_osqp_*, m/s; both controllers fresh, one pass)."""
     from . import ccontroller
 
+    loose = _solver_settings("osqp-loose", settings)[1]
     variants = [("fom-osqp-c", settings, 1), ("fom-osqp-c-2t", settings, 2),
-                ("fom-osqp-raw-c", settings.with_(osqp_eps=1e-3, osqp_polish=False), 1),
-                ("fom-osqp-raw-c-2t", settings.with_(osqp_eps=1e-3, osqp_polish=False), 2)]
+                ("fom-osqp-loose-c", loose, 1), ("fom-osqp-loose-c-2t", loose, 2),
+                ("fom-osqp-raw-c-2t", _solver_settings("osqp-raw", settings)[1], 2)]
     progress(f"[{scenario}] timing {', '.join(v[0] for v in variants)} (the tick in C; builds build/controller*/ "
              f"if needed) ...")
     ctrls = {}
@@ -266,7 +273,7 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
         c.close()
         rows.append({"name": name, "part": "tick", "scenario": scenario, **stats_us(t),
                      "period_multiple": float(np.median(t)) / settings.h, "n_threads": nt,
-                     "osqp_eps": st.osqp_eps, "osqp_polish": st.osqp_polish,
+                     "osqp_eps": st.osqp_eps, "osqp_polish": st.osqp_polish, "osqp_scaling": st.osqp_scaling,
                      "du0_vs_fom_osqp_max": float(du.max()), "du0_vs_fom_osqp_median": float(np.median(du))})
     return rows
 
@@ -276,10 +283,10 @@ def _solver_settings(solver: str, settings: MPCSettings):
         return "osqp", settings
     if solver == "osqp-tight":
         return "osqp-tight", settings.with_(osqp_eps=1e-7)
-    if solver == "osqp-loose":
-        return "osqp-loose", settings.with_(osqp_eps=1e-3)
-    if solver == "osqp-raw":
-        return "osqp-raw", settings.with_(osqp_eps=1e-3, osqp_polish=False)
+    if solver == "osqp-loose":  # OSQP's default tolerances on the unit-scaled QP
+        return "osqp-loose", settings.with_(osqp_eps=1e-3, osqp_polish=False)
+    if solver == "osqp-raw":  # every OSQP default, its Ruiz scaling included
+        return "osqp-raw", settings.with_(osqp_eps=1e-3, osqp_polish=False, osqp_scaling="ruiz")
     return solver, settings.with_(solver=solver)
 
 
@@ -323,9 +330,10 @@ def format_table(out: dict) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", default="line,targets", help="comma-separated (default line,targets)")
-    ap.add_argument("--solvers", default="osqp,osqp-tight,osqp-raw,clarabel,c,miqp",
-                    help="comma-separated: osqp (our defaults: eps 1e-5, polish), osqp-loose (eps 1e-3, polish), "
-                         "osqp-tight (eps 1e-7), osqp-raw (OSQP's own defaults: eps 1e-3, no polish), "
+    ap.add_argument("--solvers", default="osqp,osqp-tight,osqp-loose,osqp-raw,clarabel,c,miqp",
+                    help="comma-separated: osqp (our defaults: eps 1e-5, polish, unit-scaled QP), "
+                         "osqp-loose (OSQP's default tolerances: eps 1e-3, no polish, unit-scaled QP), "
+                         "osqp-tight (eps 1e-7), osqp-raw (every OSQP default: also its Ruiz scaling), "
                          "clarabel, c (the whole tick in the generated C controller), "
                          "miqp (Bonmin at its defaults, on --miqp-ticks sampled ticks)")
     ap.add_argument("--miqp-ticks", type=int, default=8, help="ticks timed for miqp (default 8)")

@@ -38,7 +38,8 @@ FALLBACKS = {0: None, 1: "previous plan", 2: "v_n_min straight"}
 OSQP_STATUS = {1: "solved", 2: "solved inaccurate", 3: "primal infeasible", 4: "primal infeasible inaccurate",
                5: "dual infeasible", 6: "dual infeasible inaccurate", 7: "maximum iterations reached",
                8: "run time limit reached", 9: "problem non convex", 10: "interrupted", 11: "unsolved",
-               -1: "bounds update rejected", -2: "matrix update rejected"}
+               -1: "bounds update rejected", -2: "matrix update rejected",
+               -3: "primal infeasible (first step, not solved)"}
 POLISH = {-1: "failed", 0: "not performed", 1: "success"}
 ERRORS = {-1: "NULL argument", -2: "non-finite input", -3: "invalid settings", -4: "linearisation failed",
           -5: "OSQP workspace reset failed", -6: "another controller owns the OSQP workspaces",

@@ -41,12 +41,13 @@ import osqp
 import scipy.sparse as sp
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-from . import native
+from . import native, qp
 from .families import paper_families, schedule_label
-from .fom import FOMController
+from .fom import FOMController, osqp_options
 from .model import NU, NX
 from .params import MPCSettings, SliderParams
 from .solvers.osqp_backend import OSQPSolver
+from .solvers.scaled import ScaledSolver
 
 CSRC = Path(__file__).resolve().parent / "csrc"
 HAND_WRITTEN = ("pscg_fom.h", "pscg_fom_internal.h", "pscg_fom.c", "pscg_fom_bench.h", "pscg_fom_bench.c",
@@ -90,13 +91,26 @@ def default_dir(settings: MPCSettings | None = None, families: dict | None = Non
 def _config_id(settings: MPCSettings, families: dict) -> str:
     """A digest of the generation-time configuration (not of the sources or the model)."""
     cfg = {"N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
-           "osqp": osqp_settings(settings), "families": {k: schedule_label(v) for k, v in families.items()}}
+           "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings),
+           "families": {k: schedule_label(v) for k, v in families.items()}}
     return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()
 
 
 def osqp_settings(settings: MPCSettings) -> dict:
-    """The OSQP settings of the Python runtime (osqp_backend.OSQPSolver with the MPC's eps)."""
-    return dict(OSQPSolver(eps=settings.osqp_eps, polish=settings.osqp_polish).settings)
+    """The OSQP settings of the Python runtime (fom.family_solver for these MPC settings)."""
+    return dict(OSQPSolver(**osqp_options(settings)).settings)
+
+
+def _units_key(settings: MPCSettings):
+    """What the unit scaling of the QPs depends on (qp.py's units), or "ruiz"."""
+    if settings.osqp_scaling != "units":
+        return settings.osqp_scaling
+    return {"length": qp.LENGTH_UNIT, "angle": qp.ANGLE_UNIT, "velocity": qp.VELOCITY_UNIT}
+
+
+def _scaler(t, settings: MPCSettings) -> ScaledSolver | None:
+    """The Python runtime's unit scaling of template t (None: OSQP sees SI units)."""
+    return ScaledSolver(OSQPSolver(), t.units()) if settings.osqp_scaling == "units" else None
 
 
 def generation_key(settings: MPCSettings, families: dict) -> dict:
@@ -107,7 +121,7 @@ def generation_key(settings: MPCSettings, families: dict) -> dict:
     src.update(Path(__file__).read_bytes())
     return {
         "N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
-        "osqp": osqp_settings(settings), "osqp_version": osqp.__version__,
+        "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings), "osqp_version": osqp.__version__,
         "families": {k: schedule_label(v) for k, v in families.items()},
         "model_sha256": native.manifest()["model_sha256"], "sources_sha256": src.hexdigest(),
     }
@@ -176,15 +190,22 @@ class _Tables:
             if not np.all(np.isfinite(c0)) or not np.all(np.isfinite(c)):
                 raise ControllerBuildError(f"{side}: non-finite coefficients remain")
             self.bounds[side] = (c0, c, idx)
+        # the unit scaling of the QP (ScaledSolver's factors; ones when OSQP scales itself)
+        scaler = _scaler(t, settings)
+        if scaler is None:
+            self.a_s, self.r = np.ones(len(self.a_c0)), np.ones(t.m)
+        else:
+            scaler.scaled_problem(t.P, t.q, t.A(), t.l, t.u)
+            self.a_s, self.r = scaler._Afac.copy(), scaler._row.copy()
 
     def evaluate(self, cbuf: np.ndarray):
         """What pscg_fom.c computes from its buffer (same operations, same order)."""
-        Ax = self.a_c * cbuf[self.a_i] + self.a_c0
+        Ax = (self.a_c * cbuf[self.a_i] + self.a_c0) * self.a_s
         out = {}
         for side, (c0, c, idx) in self.bounds.items():
             p = c * cbuf[idx]
             s = (p[:, 0] + p[:, 2]) + p[:, 1]  # the order of pscg_fom.c (numpy einsum's)
-            out[side] = np.clip(s + c0, -OSQP_INFTY, OSQP_INFTY)
+            out[side] = np.clip((s + c0) * self.r, -OSQP_INFTY, OSQP_INFTY)
         return Ax, out["l"], out["u"]
 
 
@@ -210,10 +231,11 @@ def _check_tables(tables: dict, ctrl: FOMController, settings: MPCSettings, rng)
             for name, t in ctrl.templates.items():
                 t.update(data)
                 Ax, l, u = tables[name].evaluate(c_buffer(data, settings))
-                want_l = np.maximum(t.l, -OSQP_INFTY)
-                want_u = np.minimum(t.u, OSQP_INFTY)
+                tb = tables[name]
+                want_l = np.clip(t.l * tb.r, -OSQP_INFTY, OSQP_INFTY)
+                want_u = np.clip(t.u * tb.r, -OSQP_INFTY, OSQP_INFTY)
                 # bit-identical with this numpy; a few ulp allowed (einsum's order is numpy's business)
-                for got, want in ((Ax, t.Ax), (l, want_l), (u, want_u)):
+                for got, want in ((Ax, t.Ax * tb.a_s), (l, want_l), (u, want_u)):
                     if not np.allclose(got, want, rtol=4e-16, atol=4e-16 * max(1.0, np.abs(data.buf).max())):
                         raise ControllerBuildError(f"{name}: C gathers differ from QPTemplate.update by "
                                                    f"{np.abs(got - want).max():g}")
@@ -223,6 +245,21 @@ def _check_tables(tables: dict, ctrl: FOMController, settings: MPCSettings, rng)
         for t in ctrl.templates.values():
             t.update(data)
     return stats
+
+
+def _first_step_tables(t) -> dict:
+    """qp.first_step_halfplanes of template t, padded to FIRST_STEP_ROWS, flattened for C:
+    gpos (2 per row: position in Ax, -1 none), sign, hidx (2 per row: j < m is l[j],
+    j >= m is u[j - m], -1 none), hcoef, hpad (1 on padding rows: 0 . v <= 1)."""
+    K = qp.FIRST_STEP_ROWS
+    gpos, hidx = -np.ones((K, 2), int), -np.ones((K, 2), int)
+    sign, hcoef, hpad = np.zeros(K), np.zeros((K, 2)), np.ones(K)
+    for k, (sgn, ps, hterms) in enumerate(qp.first_step_halfplanes(t)):
+        sign[k], hpad[k] = sgn, 0.0
+        gpos[k] = ps
+        for c, (coef, i) in enumerate(hterms):
+            hidx[k, c], hcoef[k, c] = i, coef
+    return {"gpos": gpos.ravel(), "sign": sign, "hidx": hidx.ravel(), "hcoef": hcoef.ravel(), "hpad": hpad}
 
 
 def _kkt_pattern(t):
@@ -338,6 +375,8 @@ def _config_header(settings, slider, families, dims, osqp_set, key) -> str:
         f"#define PSCG_FOM_OSQP_RHO {float(osqp_set.get('rho', 0.1))!r}",
         f"#define PSCG_FOM_OSQP_EPS {float(osqp_set['eps_abs'])!r}",
         f"#define PSCG_FOM_POLISHING {int(bool(osqp_set['polishing']))}",
+        f"#define PSCG_FOM_FS_ROWS {qp.FIRST_STEP_ROWS}  /* first-step half-planes per family (qp.py) */",
+        f"#define PSCG_FOM_FS_TOL {qp.FIRST_STEP_TOL!r}",
         "",
         f"#define PSCG_FOM_DEFAULT_H {settings.h!r}",
         f"#define PSCG_FOM_DEFAULT_V_N_MIN {settings.v_n_min!r}",
@@ -353,7 +392,7 @@ def _config_header(settings, slider, families, dims, osqp_set, key) -> str:
     return "\n".join(lines)
 
 
-def _tables_source(families, tables, kkts, templates, key) -> str:
+def _tables_source(families, tables, kkts, templates, key, settings) -> str:
     out = [
         "/* pscg_fom_tables.c: generated by pushslider_cg.controller_codegen -- do not edit.",
         " * The gathers of each family's QP (qp.py QPTemplate, with h and the bounds as buffer",
@@ -370,6 +409,11 @@ def _tables_source(families, tables, kkts, templates, key) -> str:
         out.append(_array("double", p + "a_c0", tb.a_c0))
         out.append(_array("double", p + "a_c", tb.a_c))
         out.append(_array("int", p + "a_i", tb.a_i, 12))
+        out.append(_array("double", p + "a_s", tb.a_s))
+        out.append(_array("double", p + "r", tb.r))
+        fs = _first_step_tables(t)
+        for key_, kind in (("gpos", "int"), ("sign", "double"), ("hidx", "int"), ("hcoef", "double"), ("hpad", "double")):
+            out.append(_array(kind, f"{p}fs_{key_}", fs[key_], 12 if kind == "int" else 8))
         for side in ("l", "u"):
             c0, c, idx = tb.bounds[side]
             out.append(_array("double", f"{p}{side}_c0", c0))
@@ -381,10 +425,18 @@ def _tables_source(families, tables, kkts, templates, key) -> str:
         out.append(_array("int", p + "perm", perm, 12))
         out.append(_array("int", p + "iperm", iperm, 12))
         entries.append(
-            f'  {{"{name}", "{schedule_label(sched)}", {t.m}, {len(tb.a_c0)}, {p}a_c0, {p}a_c, {p}a_i,\n'
+            f'  {{"{name}", "{schedule_label(sched)}", {t.m}, {len(tb.a_c0)}, {p}a_c0, {p}a_c, {p}a_i, {p}a_s, {p}r,\n'
+            f"   {p}fs_gpos, {p}fs_sign, {p}fs_hidx, {p}fs_hcoef, {p}fs_hpad,\n"
             f"   {p}l_c0, {p}l_c, {p}u_c0, {p}u_c, {p}l_i, {p}u_i,\n"
             f"   {len(perm)}, {len(Ki)}, {p}k_p, {p}k_i, {p}k_src, {p}perm, {p}iperm, &pscg_fom_f{i}_solver}}")
     out.append("const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM] = {\n" + ",\n".join(entries) + "\n};\n")
+    t0 = next(iter(templates.values()))
+    scaler = _scaler(t0, settings)
+    col = np.ones(t0.nz) if scaler is None else scaler._col
+    cost = 1.0 if scaler is None else scaler.units.cost
+    out.append("/* the solution in SI units: z = col_unit z_hat, cost = cost_unit cost_hat */")
+    out.append(_array("double", "pscg_fom_col_unit", col).replace("static const", "const"))
+    out.append(f"const double pscg_fom_cost_unit = {float(cost)!r};\n")
     return "\n".join(out)
 
 
@@ -460,7 +512,9 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
         kkts, dims = {}, {"nz": ctrl.templates[next(iter(families))].nz}
         for i, (name, t) in enumerate(ctrl.templates.items()):
             solver = osqp.OSQP()
-            solver.setup(P=t.P, q=t.q, A=t.A(), l=t.l, u=t.u, **oset)
+            scaler = _scaler(t, settings)
+            data = (t.P, t.q, t.A(), t.l, t.u) if scaler is None else scaler.scaled_problem(t.P, t.q, t.A(), t.l, t.u)
+            solver.setup(P=data[0], q=data[1], A=data[2], l=data[3], u=data[4], **oset)
             solver.codegen(str(osqp_dir), parameters="matrices", prefix=f"pscg_fom_f{i}_", extension_name=None,
                            force_rewrite=True)
             kkts[name] = _kkt_pattern(t)
@@ -474,7 +528,7 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
             lnz_max=max(k[5] for k in kkts.values()),
             offset=dict(ctrl.data.offset), set_off=ctrl.data.buf.size, buf_n=ctrl.data.buf.size + 6)
         (tmp / "pscg_fom_config.h").write_text(_config_header(settings, slider, families, dims, oset, key))
-        (tmp / "pscg_fom_tables.c").write_text(_tables_source(families, tables, kkts, ctrl.templates, key))
+        (tmp / "pscg_fom_tables.c").write_text(_tables_source(families, tables, kkts, ctrl.templates, key, settings))
         for name in HAND_WRITTEN:
             shutil.copy2(CSRC / name, tmp / name)
         gen = native.generated_dir()

@@ -14,8 +14,10 @@ from . import native
 from .families import paper_families
 from .model import MODES, NU, NX
 from .params import MPCSettings, SliderParams, check_vector
-from .qp import HorizonData, QPTemplate, TemplateGroup, unpack
+from .qp import FirstStepCheck, HorizonData, QPTemplate, TemplateGroup, unpack
 from .solvers import QPResult, make_solver
+from .solvers.base import QPSolver
+from .solvers.scaled import ScaledSolver
 
 
 @dataclass
@@ -48,6 +50,24 @@ def check_nominal(Xs, Us, N: int) -> tuple[np.ndarray, np.ndarray]:
     return Xs, Us
 
 
+FIRST_STEP_INFEASIBLE = QPResult(False, "primal infeasible (first step, not solved)", None, float("nan"), 0, 0.0)
+
+
+def osqp_options(settings: MPCSettings) -> dict:
+    """OSQPSolver's options for these MPC settings (also what the generated C is set up with)."""
+    return dict(eps=settings.osqp_eps, polish=settings.osqp_polish,
+                scaling=0 if settings.osqp_scaling == "units" else 10)
+
+
+def family_solver(settings: MPCSettings, template: QPTemplate) -> QPSolver:
+    """The configured backend for one family's QP; OSQP with osqp_scaling = "units" sees the
+    QP in the template's characteristic units."""
+    if settings.solver != "osqp":
+        return make_solver(settings.solver)
+    solver = make_solver("osqp", **osqp_options(settings))
+    return ScaledSolver(solver, template.units()) if settings.osqp_scaling == "units" else solver
+
+
 class FOMController:
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
                  families: dict | None = None, solver_factory=None,
@@ -64,25 +84,26 @@ class FOMController:
         self.data = HorizonData(self.slider, self.settings, model)
         self.templates = {k: QPTemplate(s, self.settings, self.data) for k, s in self.families.items()}
         self._group = TemplateGroup(list(self.templates.values()))
-        factory = solver_factory or self._default_solver
-        self.solvers = {k: factory() for k in self.families}
+        self._first_step = FirstStepCheck(list(self.templates.values()), self._group)
+        if solver_factory is None:
+            self.solvers = {k: family_solver(self.settings, t) for k, t in self.templates.items()}
+        else:
+            self.solvers = {k: solver_factory() for k in self.families}
         self._set_up: set = set()
         self._last_plan: np.ndarray | None = None  # absolute inputs of the last plan, (2, N)
         self._plan_step = 0
         self.fallbacks = 0
         self.family_failures = {k: 0 for k in self.families}
 
-    def _default_solver(self):
-        s = self.settings
-        if s.solver == "osqp":
-            return make_solver("osqp", eps=s.osqp_eps, polish=s.osqp_polish)
-        return make_solver(s.solver)
-
     # ------------------------------------------------------------------
     def prepare(self, x0, Xs, Us) -> None:
         """Fill every family's QP numbers for this tick (linearisation + gathers)."""
         self.data.fill(x0, Xs, Us)
         self._group.update(self.data)
+
+    def first_step_feasible(self) -> np.ndarray:
+        """Per family (in order): can the constraints on u_bar_0 alone hold (exact test)?"""
+        return self._first_step.feasible()
 
     def solve_family(self, name: str) -> QPResult:
         """Solve one family's QP; a backend that raises is reported as failed, not propagated."""
@@ -107,7 +128,11 @@ class FOMController:
         x0 = check_state("x0 (measured state)", x0)
         Xs, Us = check_nominal(Xs, Us, N)
         self.prepare(x0, Xs, Us)
-        results = {k: self.solve_family(k) for k in self.families}
+        # A family whose first step cannot meet its constraints (e.g. sliding up with the
+        # contact at the top of the face) is infeasible as a whole: skip its solve, which
+        # is where OSQP at loose tolerances runs to max_iter instead of certifying it.
+        possible = dict(zip(self.families, self.first_step_feasible()))
+        results = {k: self.solve_family(k) if possible[k] else FIRST_STEP_INFEASIBLE for k in self.families}
         ok = {k: r for k, r in results.items() if r.ok}
         for k in results:
             if k not in ok:

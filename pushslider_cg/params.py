@@ -163,6 +163,9 @@ class SliderParams:
 
 
 SOLVERS = ("osqp", "clarabel")
+# "units": the QP in characteristic units (qp.QPUnits), OSQP's own scaling off;
+# "ruiz": SI units and OSQP's Ruiz equilibration (OSQP's default, redone on every update).
+OSQP_SCALINGS = ("units", "ruiz")
 
 
 def _diag(name: str, values, n: int) -> tuple[float, ...]:
@@ -202,6 +205,7 @@ class MPCSettings:
     solver: str = "osqp"
     osqp_eps: float = 1e-5
     osqp_polish: bool = True
+    osqp_scaling: str = "units"
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
@@ -226,6 +230,8 @@ class MPCSettings:
         set_("osqp_eps", check_positive("osqp_eps", self.osqp_eps))
         if not isinstance(self.osqp_polish, (bool, np.bool_)):
             raise ValueError(f"osqp_polish must be true or false, got {self.osqp_polish!r}")
+        if self.osqp_scaling not in OSQP_SCALINGS:
+            raise ValueError(f"osqp_scaling must be one of {list(OSQP_SCALINGS)}, got {self.osqp_scaling!r}")
         if self.solver not in SOLVERS:
             raise ValueError(f"solver must be one of {list(SOLVERS)}, got {self.solver!r}")
 

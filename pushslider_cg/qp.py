@@ -32,6 +32,18 @@ from .params import MPCSettings, SliderParams
 
 NZ_PER_STEP = NX + NU
 
+# Characteristic units of the QP's quantities.  In SI units the QP mixes errors of 1e-3 m
+# with weights of 1e3, so a solver's absolute tolerance (OSQP's eps_abs = 1e-3) means
+# "1 mm" for one row and "100 %" for another; OSQP's Ruiz equilibration repairs that but
+# is recomputed on every matrix update (~70 us per QP here).  Expressed in these units
+# (a centimetre, a tenth of a radian, the nominal 5 cm/s push) every variable and row is
+# of order one and a fixed diagonal scaling does the same job once, at setup.
+LENGTH_UNIT = 0.01  # m: x, y, p_y
+ANGLE_UNIT = 0.1  # rad: theta
+VELOCITY_UNIT = 0.05  # m/s: v_n, v_t and the motion-cone rows
+STATE_UNITS = np.array([LENGTH_UNIT, LENGTH_UNIT, ANGLE_UNIT, LENGTH_UNIT])
+INPUT_UNITS = np.array([VELOCITY_UNIT, VELOCITY_UNIT])
+
 
 class HorizonData:
     """The per-tick numbers shared by every schedule: one linearisation call, one buffer."""
@@ -256,6 +268,32 @@ class QPTemplate:
     def A(self) -> sp.csc_matrix:
         return sp.csc_matrix((self.Ax.copy(), self.A_indices, self.A_indptr), shape=(self.m, self.nz))
 
+    def units(self) -> "QPUnits":
+        """The characteristic unit of each variable and row, and of the cost (see LENGTH_UNIT)."""
+        N = self.N
+        col = np.concatenate([np.tile(STATE_UNITS, N), np.tile(INPUT_UNITS, N)])
+        row = np.empty(self.m)
+        row[self.rows_dyn] = np.tile(STATE_UNITS, N)  # x_bar_{n+1} = ...: a state
+        row[self.rows_cone] = VELOCITY_UNIT  # D u_bar (+ E x_bar) <= G: a velocity
+        b = self.rows_bounds.start
+        row[b:b + NU * N] = np.tile(INPUT_UNITS, N)
+        row[b + NU * N:self.m] = LENGTH_UNIT  # p_y
+        # the cost unit: the cost of a one-unit input on one step (the input weight is > 0
+        # in every sensible setting; fall back to the state weights otherwise)
+        Pdiag = self.P.diagonal() * col ** 2
+        w = Pdiag[NX * N:].max() if Pdiag[NX * N:].max() > 0 else Pdiag.max()
+        return QPUnits(row=row, col=col, cost=float(w) if w > 0 else 1.0)
+
+
+@dataclass(frozen=True)
+class QPUnits:
+    """Row and column units of a QP and its cost unit: the solver sees the QP in them,
+    z = col * z_hat, rows / row, cost / cost (so every quantity is of order one)."""
+
+    row: np.ndarray
+    col: np.ndarray
+    cost: float
+
 
 class TemplateGroup:
     """Several templates on one HorizonData, updated by a single gather.
@@ -299,3 +337,128 @@ def cost_matrix(settings: MPCSettings) -> sp.csc_matrix:
 def unpack(z: np.ndarray, N: int) -> tuple[np.ndarray, np.ndarray]:
     """(x_bar (4, N) for n = 1..N, u_bar (2, N) for n = 0..N-1) from z."""
     return z[: NX * N].reshape(N, NX).T, z[NX * N:].reshape(N, NU).T
+
+
+# --------------------------------------------------------------------------- first step
+FIRST_STEP_ROWS = 8  # half-planes on u_bar_0 per family (padded): cone, input box, p_y at n = 1
+FIRST_STEP_TOL = 1e-9  # m/s: how far outside a half-plane (unit normal) a vertex may lie
+
+
+def first_step_halfplanes(t: QPTemplate):
+    """The constraints of t that involve u_bar_0 alone, as half-planes s * (a . u_bar_0) <= h.
+
+    Rows: the motion cone at n = 0, the input bounds of u_bar_0, and the contact bound on
+    p_y at n = 1 with x_bar_1[p_y] substituted from its dynamics row (x_bar_1[p_y] =
+    rhs + (h B_j0 u_bar_0)[p_y], exact: step 0 is linear in u_bar_0).  If these cannot all
+    hold, the family's QP is infeasible, whatever the later steps.
+
+    Returns a list of (s, (pos_0, pos_1), h_terms): s = +-1, pos_k the position in t.Ax of
+    the row's coefficient on u_bar_0[k] (-1: structurally zero) and h = sum c * bound[i]
+    over h_terms (c, i), bound = concatenate([t.l, t.u]).
+    """
+    N, m = t.N, t.m
+    u0 = (iu(N, 0), iu(N, 0) + 1)
+    pos = {}
+    for col in range(t.nz):
+        for p in range(t.A_indptr[col], t.A_indptr[col + 1]):
+            pos[(int(t.A_indices[p]), col)] = p
+
+    def at(row, col):
+        return pos.get((row, col), -1)
+
+    def check_unit(row, col):  # a constant 1 coefficient (the pattern of QPTemplate)
+        p = at(row, col)
+        if p < 0 or t._Aval.c0[p] != 1.0 or np.any(t._Aval.c[p] != 0.0):
+            raise AssertionError(f"row {row}: expected a constant 1 at column {col}")
+
+    out = []
+    for row, n, _ in t.cone_rows:  # D u_bar_0 <= G (the lower side is -inf)
+        if n == 0:
+            out.append((1.0, (at(row, u0[0]), at(row, u0[1])), [(1.0, m + row)]))
+    b = t.rows_bounds.start
+    for k in range(NU):  # l <= u_bar_0[k] <= u
+        row = b + k
+        out.append((1.0, (at(row, u0[0]), at(row, u0[1])), [(1.0, m + row)]))
+        out.append((-1.0, (at(row, u0[0]), at(row, u0[1])), [(-1.0, row)]))
+    dyn, py = NX - 1, b + NU * N  # x_bar_1[p_y] - (h B u_bar_0)[p_y] = rhs;  lo <= x_bar_1[p_y] <= hi
+    check_unit(dyn, ix(1) + 3)
+    check_unit(py, ix(1) + 3)
+    a = (at(dyn, u0[0]), at(dyn, u0[1]))  # holds -(h B)[p_y, :]
+    out.append((-1.0, a, [(1.0, m + py), (-1.0, dyn)]))  # rhs - a.u <= hi
+    out.append((1.0, a, [(1.0, dyn), (-1.0, py)]))  # lo <= rhs - a.u
+    if len(out) > FIRST_STEP_ROWS:
+        raise AssertionError(f"{len(out)} first-step half-planes, more than {FIRST_STEP_ROWS}")
+    return out
+
+
+def polygons_nonempty(G: np.ndarray, h: np.ndarray, tol: float = FIRST_STEP_TOL) -> np.ndarray:
+    """For each f: is {v in R^2 : G[f] v <= h[f]} non-empty?  G (F, K, 2), h (F, K).
+
+    Each set must be bounded (here: the input box).  A non-empty bounded polygon has a
+    vertex, the intersection of two of its edges: every pair's intersection is tested
+    against every half-plane, the violation measured along the unit normal (a zero row
+    0 <= h: by -h).
+    """
+    K = G.shape[1]
+    i, j = _PAIRS.get(K) or _PAIRS.setdefault(K, np.triu_indices(K, 1))
+    norm = np.sqrt(G[..., 0] ** 2 + G[..., 1] ** 2)
+    Ln = np.concatenate([G, -h[..., None]], axis=2) / np.where(norm > 0, norm, 1.0)[..., None]
+    a0, a1, ah = Ln[:, i, 0], Ln[:, i, 1], Ln[:, i, 2]
+    b0, b1, bh = Ln[:, j, 0], Ln[:, j, 1], Ln[:, j, 2]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv_det = 1.0 / (a0 * b1 - a1 * b0)  # parallel pairs: inf, and nan points below
+        pts = np.stack([(a1 * bh - ah * b1) * inv_det, (ah * b0 - a0 * bh) * inv_det,
+                        np.ones_like(a0)], axis=2)  # (F, P, 3): the vertices, homogeneous
+        viol = (pts @ Ln.transpose(0, 2, 1)).max(axis=2)
+    return (viol <= tol).any(axis=1)
+
+
+_PAIRS: dict = {}
+
+
+class FirstStepCheck:
+    """Which families' first steps are feasible, for templates sharing a TemplateGroup.
+
+    One batch of gathers and one vectorised polygon test per tick for all families.
+    """
+
+    def __init__(self, templates: list[QPTemplate], group: TemplateGroup):
+        K = FIRST_STEP_ROWS
+        out = group.out
+        base = out.__array_interface__["data"][0]
+
+        def offset(view):  # where a template's Ax / l / u view starts in group.out
+            return (view.__array_interface__["data"][0] - base) // out.itemsize
+
+        F = len(templates)
+        self.zero_slot = out.size  # index of an appended 0
+        self.gpos = np.full((F, K, 2), self.zero_slot, dtype=np.intp)
+        self.sign = np.zeros((F, K))
+        self.hidx = np.full((F, K, 2), self.zero_slot, dtype=np.intp)
+        self.hcoef = np.zeros((F, K, 2))
+        self.hpad = np.zeros((F, K))
+        self.hpad[:] = 1.0  # padding rows: 0 . v <= 1
+        self.rows = []
+        for f, t in enumerate(templates):
+            ax, lo, up = offset(t.Ax), offset(t.l), offset(t.u)
+            planes = first_step_halfplanes(t)
+            self.rows.append(planes)
+            for k, (s, ps, hterms) in enumerate(planes):
+                self.sign[f, k] = s
+                self.hpad[f, k] = 0.0
+                for c, p in enumerate(ps):
+                    if p >= 0:
+                        self.gpos[f, k, c] = ax + p
+                for c, (coef, i) in enumerate(hterms):
+                    self.hidx[f, k, c] = (lo + i) if i < t.m else (up + i - t.m)
+                    self.hcoef[f, k, c] = coef
+        self._group = group
+        self._ext = np.zeros(out.size + 1)
+
+    def feasible(self) -> np.ndarray:
+        """Boolean per template: can the first step's constraints all hold?"""
+        v = self._ext
+        v[:-1] = self._group.out
+        G = self.sign[..., None] * v[self.gpos]
+        h = (self.hcoef * v[self.hidx]).sum(axis=2) + self.hpad
+        return polygons_nonempty(G, h)

@@ -3,12 +3,14 @@
  * Mirrors pushslider_cg/fom.py + qp.py + solvers/osqp_backend.py step by step:
  *   1. HorizonData.fill: the horizon linearisation at x0 (step 0) and the nominal (steps
  *      1..N-1), written into the data buffer, and the nominal's offsets;
- *   2. QPTemplate.update: A's nonzeros and l, u as affine gathers of the buffer;
+ *   2. QPTemplate.update: A's nonzeros and l, u as affine gathers of the buffer, then
+ *      ScaledSolver.update: times the fixed unit-scaling factors (qp.py QPUnits);
  *   3. OSQPSolver.update + solve: osqp_update_data_vec(l, u), osqp_update_data_mat(A),
  *      osqp_solve, then the solution polishing of OSQP's desktop build (polish.c), which
  *      OSQP's embedded code leaves out: same active-set guess, same reduced KKT system
  *      [P + delta I, Ared'; Ared, -delta I], same iterative refinement, same acceptance
  *      test, same write-back into the iterates (it changes the next warm start);
+ *      and ScaledSolver.solve: the solution and cost back in SI units;
  *   4. FOMController.control: the solved family of lowest cost, the plan clipped to the
  *      input bounds, or the fallback.
  *
@@ -148,7 +150,7 @@ static void gather(pscg_fom *c, int f) {
   pscg_fom_family_work *fw = &c->fam[f];
   const double *b = c->buf;
   int j, k;
-  for (j = 0; j < F->nnz_a; ++j) fw->Ax[j] = F->a_c[j] * b[F->a_i[j]] + F->a_c0[j];
+  for (j = 0; j < F->nnz_a; ++j) fw->Ax[j] = (F->a_c[j] * b[F->a_i[j]] + F->a_c0[j]) * F->a_s[j];
   for (j = 0; j < F->m; ++j) {
     const double *lc = F->l_c + T * j, *uc = F->u_c + T * j;
     const int *li = F->l_i + T * j, *ui = F->u_i + T * j;
@@ -166,8 +168,8 @@ static void gather(pscg_fom *c, int f) {
       up += uc[k] * b[ui[k]];
     }
 #endif
-    fw->l[j] = clip_inf(lo + F->l_c0[j]);
-    fw->u[j] = clip_inf(up + F->u_c0[j]);
+    fw->l[j] = clip_inf((lo + F->l_c0[j]) * F->r[j]);
+    fw->u[j] = clip_inf((up + F->u_c0[j]) * F->r[j]);
   }
 }
 
@@ -332,6 +334,43 @@ static int polish(pscg_fom_family_work *c, const pscg_fom_family *F, OSQPSolver 
   return PSCG_FOM_POLISH_SUCCESS;
 }
 
+/* ---------------------------------------------------------------- 3a. the first step */
+/* qp.py FirstStepCheck / polygons_nonempty for family f: can the constraints on u_bar_0
+ * alone hold?  The gathered values are taken back to SI units first (divided by their
+ * unit scaling) so that the tolerance means the same as in Python: m/s along the unit
+ * normal of each half-plane.  The polygon is bounded (the input box); it is non-empty
+ * iff the intersection of some pair of its edges lies in every half-plane. */
+static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_work *fw) {
+  double L[PSCG_FOM_FS_ROWS][3];
+  int k, c, i, j;
+  for (k = 0; k < PSCG_FOM_FS_ROWS; ++k) {
+    double g[2], h = F->fs_hpad[k], norm;
+    for (c = 0; c < 2; ++c) {
+      int p = F->fs_gpos[2 * k + c], b = F->fs_hidx[2 * k + c];
+      g[c] = p < 0 ? 0.0 : F->fs_sign[k] * (fw->Ax[p] / F->a_s[p]);
+      if (b >= 0) h += F->fs_hcoef[2 * k + c] * (b < F->m ? fw->l[b] / F->r[b] : fw->u[b - F->m] / F->r[b - F->m]);
+    }
+    norm = sqrt(g[0] * g[0] + g[1] * g[1]);
+    if (!(norm > 0)) norm = 1.0;
+    L[k][0] = g[0] / norm;
+    L[k][1] = g[1] / norm;
+    L[k][2] = -h / norm;
+  }
+  for (i = 0; i < PSCG_FOM_FS_ROWS; ++i)
+    for (j = i + 1; j < PSCG_FOM_FS_ROWS; ++j) {
+      const double *a = L[i], *b = L[j];
+      double det = a[0] * b[1] - a[1] * b[0], inv, x, y;
+      if (det == 0.0) continue; /* parallel edges: no vertex */
+      inv = 1.0 / det;
+      x = (a[1] * b[2] - a[2] * b[1]) * inv;
+      y = (a[2] * b[0] - a[0] * b[2]) * inv;
+      for (k = 0; k < PSCG_FOM_FS_ROWS; ++k)
+        if (!(L[k][0] * x + L[k][1] * y + L[k][2] <= PSCG_FOM_FS_TOL)) break; /* nan: outside */
+      if (k == PSCG_FOM_FS_ROWS) return 1;
+    }
+  return 0;
+}
+
 /* ---------------------------------------------------------------- 3. one family */
 /* Update, solve and polish family f from its gathers; writes only c->fam[f] and the
  * family's workspace (so families may run in different threads at once). */
@@ -344,12 +383,16 @@ static void solve_family(pscg_fom *c, int f) {
   fw->cost = NAN;
   fw->iterations = 0;
   fw->polish = PSCG_FOM_POLISH_NOT_PERFORMED;
+  if (!first_step_feasible(F, fw)) { /* infeasible as a whole: not solved (fom.py) */
+    fw->status = PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE;
+    return;
+  }
   if (osqp_update_data_vec(s, NULL, fw->l, fw->u) != 0) {
-    fw->status = -1;
+    fw->status = PSCG_FOM_STATUS_BOUNDS_REJECTED;
     return;
   }
   if (osqp_update_data_mat(s, NULL, NULL, 0, fw->Ax, NULL, F->nnz_a) != 0) {
-    fw->status = -2;
+    fw->status = PSCG_FOM_STATUS_MATRIX_REJECTED;
     return;
   }
   osqp_solve(s);
@@ -357,8 +400,8 @@ static void solve_family(pscg_fom *c, int f) {
   fw->iterations = (int)s->info->iter;
   if (s->info->status_val != OSQP_SOLVED) return;
   if (PSCG_FOM_POLISHING) fw->polish = polish(fw, F, s);
-  fw->cost = s->info->obj_val;
-  for (j = 0; j < NZ; ++j) fw->z[j] = s->solution->x[j];
+  fw->cost = s->info->obj_val * pscg_fom_cost_unit;
+  for (j = 0; j < NZ; ++j) fw->z[j] = s->solution->x[j] * pscg_fom_col_unit[j];
   fw->solved = 1;
 }
 

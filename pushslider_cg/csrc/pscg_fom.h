@@ -68,6 +68,11 @@ extern "C" {
 #define PSCG_FOM_FALLBACK_PREVIOUS_PLAN 1 /* next input of the last plan */
 #define PSCG_FOM_FALLBACK_V_N_MIN 2       /* [v_n_min, 0] */
 
+/* pscg_fom_result.status[f]: OSQP's status values (1 solved, 3 primal infeasible, ...) or */
+#define PSCG_FOM_STATUS_BOUNDS_REJECTED (-1)        /* osqp_update_data_vec refused l, u */
+#define PSCG_FOM_STATUS_MATRIX_REJECTED (-2)        /* osqp_update_data_mat refused A */
+#define PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE (-3)  /* u_bar_0 cannot meet its constraints: not solved */
+
 /* pscg_fom_result.polish[f] */
 #define PSCG_FOM_POLISH_FAILED (-1)      /* the ADMM solution is kept (as OSQP does) */
 #define PSCG_FOM_POLISH_NOT_PERFORMED 0  /* not solved, no active set, or polishing off */
@@ -91,7 +96,7 @@ typedef struct {
   int family;                             /* winning family 0..PSCG_FOM_NFAM-1, -1 on fallback */
   int fallback;                           /* PSCG_FOM_FALLBACK_* */
   double cost[PSCG_FOM_NFAM];             /* QP optimum 1/2 z'Pz of each family; NaN when it failed */
-  int status[PSCG_FOM_NFAM];              /* OSQP status value (1 = solved; < 0: update rejected) */
+  int status[PSCG_FOM_NFAM];              /* OSQP status value (1 = solved; < 0: see PSCG_FOM_STATUS_*) */
   int iterations[PSCG_FOM_NFAM];          /* ADMM iterations */
   int polish[PSCG_FOM_NFAM];              /* PSCG_FOM_POLISH_* */
 } pscg_fom_result;

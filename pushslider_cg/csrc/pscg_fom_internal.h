@@ -15,6 +15,15 @@ typedef struct {
   int nnz_a;            /* nonzeros of A (CSC order of the OSQP workspace) */
   const double *a_c0, *a_c;
   const int *a_i;       /* 1 term per nonzero */
+  const double *a_s;    /* A's unit scaling: Ax[j] = (gather j) * a_s[j] */
+  const double *r;      /* the rows' unit scaling: l[j] = (gather j) * r[j], u alike */
+  /* The first step's half-planes on u_bar_0 (qp.py first_step_halfplanes), in SI units:
+   * row k: sign[k] * (Ax[gpos[2k]] u0 + Ax[gpos[2k+1]] u1) <= sum_c hcoef[2k+c] *
+   * bound[hidx[2k+c]] + hpad[k], bound = [l, u]; index -1: none. */
+  const int *fs_gpos;
+  const double *fs_sign;
+  const int *fs_hidx;
+  const double *fs_hcoef, *fs_hpad;
   const double *l_c0, *l_c, *u_c0, *u_c;
   const int *l_i, *u_i; /* PSCG_FOM_TERMS terms per row */
   /* Polishing: the full KKT matrix [P + sigma I, A'; A, -sigma I] (n + m), permuted by a
@@ -29,5 +38,10 @@ typedef struct {
 #define PSCG_FOM_SRC_A 1000000
 
 extern const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM];
+/* The QPs are solved in characteristic units (pushslider_cg/qp.py QPUnits): the solution
+ * is z = pscg_fom_col_unit .* z_hat and the cost pscg_fom_cost_unit * cost_hat (all ones
+ * when OSQP's own scaling is used instead). */
+extern const double pscg_fom_col_unit[PSCG_FOM_NZ];
+extern const double pscg_fom_cost_unit;
 
 #endif /* PSCG_FOM_INTERNAL_H */
