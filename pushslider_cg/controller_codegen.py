@@ -108,9 +108,9 @@ def _units_key(settings: MPCSettings):
     return {"length": qp.LENGTH_UNIT, "angle": qp.ANGLE_UNIT, "velocity": qp.VELOCITY_UNIT}
 
 
-def _scaler(t, settings: MPCSettings) -> ScaledSolver | None:
-    """The Python runtime's unit scaling of template t (None: OSQP sees SI units)."""
-    return ScaledSolver(OSQPSolver(), t.units()) if settings.osqp_scaling == "units" else None
+def _units(t, settings: MPCSettings):
+    """The Python runtime's units of template t (None: OSQP sees SI units, scales itself)."""
+    return t.units() if settings.osqp_scaling == "units" else None
 
 
 def generation_key(settings: MPCSettings, families: dict) -> dict:
@@ -191,12 +191,11 @@ class _Tables:
                 raise ControllerBuildError(f"{side}: non-finite coefficients remain")
             self.bounds[side] = (c0, c, idx)
         # the unit scaling of the QP (ScaledSolver's factors; ones when OSQP scales itself)
-        scaler = _scaler(t, settings)
-        if scaler is None:
+        units = _units(t, settings)
+        if units is None:
             self.a_s, self.r = np.ones(len(self.a_c0)), np.ones(t.m)
         else:
-            scaler.scaled_problem(t.P, t.q, t.A(), t.l, t.u)
-            self.a_s, self.r = scaler._Afac.copy(), scaler._row.copy()
+            self.a_s, self.r = units.a_factors(t.A()), units.row_factors()
 
     def evaluate(self, cbuf: np.ndarray):
         """What pscg_fom.c computes from its buffer (same operations, same order)."""
@@ -245,21 +244,6 @@ def _check_tables(tables: dict, ctrl: FOMController, settings: MPCSettings, rng)
         for t in ctrl.templates.values():
             t.update(data)
     return stats
-
-
-def _first_step_tables(t) -> dict:
-    """qp.first_step_halfplanes of template t, padded to FIRST_STEP_ROWS, flattened for C:
-    gpos (2 per row: position in Ax, -1 none), sign, hidx (2 per row: j < m is l[j],
-    j >= m is u[j - m], -1 none), hcoef, hpad (1 on padding rows: 0 . v <= 1)."""
-    K = qp.FIRST_STEP_ROWS
-    gpos, hidx = -np.ones((K, 2), int), -np.ones((K, 2), int)
-    sign, hcoef, hpad = np.zeros(K), np.zeros((K, 2)), np.ones(K)
-    for k, (sgn, ps, hterms) in enumerate(qp.first_step_halfplanes(t)):
-        sign[k], hpad[k] = sgn, 0.0
-        gpos[k] = ps
-        for c, (coef, i) in enumerate(hterms):
-            hidx[k, c], hcoef[k, c] = i, coef
-    return {"gpos": gpos.ravel(), "sign": sign, "hidx": hidx.ravel(), "hcoef": hcoef.ravel(), "hpad": hpad}
 
 
 def _kkt_pattern(t):
@@ -411,7 +395,7 @@ def _tables_source(families, tables, kkts, templates, key, settings) -> str:
         out.append(_array("int", p + "a_i", tb.a_i, 12))
         out.append(_array("double", p + "a_s", tb.a_s))
         out.append(_array("double", p + "r", tb.r))
-        fs = _first_step_tables(t)
+        fs = {k: v.ravel() for k, v in qp.first_step_table(t).items()}
         for key_, kind in (("gpos", "int"), ("sign", "double"), ("hidx", "int"), ("hcoef", "double"), ("hpad", "double")):
             out.append(_array(kind, f"{p}fs_{key_}", fs[key_], 12 if kind == "int" else 8))
         for side in ("l", "u"):
@@ -431,9 +415,9 @@ def _tables_source(families, tables, kkts, templates, key, settings) -> str:
             f"   {len(perm)}, {len(Ki)}, {p}k_p, {p}k_i, {p}k_src, {p}perm, {p}iperm, &pscg_fom_f{i}_solver}}")
     out.append("const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM] = {\n" + ",\n".join(entries) + "\n};\n")
     t0 = next(iter(templates.values()))
-    scaler = _scaler(t0, settings)
-    col = np.ones(t0.nz) if scaler is None else scaler._col
-    cost = 1.0 if scaler is None else scaler.units.cost
+    units = _units(t0, settings)
+    col = np.ones(t0.nz) if units is None else units.col
+    cost = 1.0 if units is None else units.cost
     out.append("/* the solution in SI units: z = col_unit z_hat, cost = cost_unit cost_hat */")
     out.append(_array("double", "pscg_fom_col_unit", col).replace("static const", "const"))
     out.append(f"const double pscg_fom_cost_unit = {float(cost)!r};\n")
@@ -512,8 +496,10 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
         kkts, dims = {}, {"nz": ctrl.templates[next(iter(families))].nz}
         for i, (name, t) in enumerate(ctrl.templates.items()):
             solver = osqp.OSQP()
-            scaler = _scaler(t, settings)
-            data = (t.P, t.q, t.A(), t.l, t.u) if scaler is None else scaler.scaled_problem(t.P, t.q, t.A(), t.l, t.u)
+            units = _units(t, settings)
+            data = (t.P, t.q, t.A(), t.l, t.u)
+            if units is not None:  # the QP exactly as the Python runtime hands it to OSQP
+                data = ScaledSolver(OSQPSolver(), units).scaled_problem(*data)
             solver.setup(P=data[0], q=data[1], A=data[2], l=data[3], u=data[4], **oset)
             solver.codegen(str(osqp_dir), parameters="matrices", prefix=f"pscg_fom_f{i}_", extension_name=None,
                            force_rewrite=True)

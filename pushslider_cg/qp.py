@@ -294,6 +294,15 @@ class QPUnits:
     col: np.ndarray
     cost: float
 
+    def row_factors(self) -> np.ndarray:
+        """What each row (l, u and A's rows) is multiplied by: 1 / row unit."""
+        return 1.0 / np.asarray(self.row, float)
+
+    def a_factors(self, A: sp.csc_matrix) -> np.ndarray:
+        """What each nonzero of A (CSC order) is multiplied by: col unit / row unit."""
+        cols = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
+        return self.row_factors()[A.indices] * np.asarray(self.col, float)[cols]
+
 
 class TemplateGroup:
     """Several templates on one HorizonData, updated by a single gather.
@@ -416,6 +425,21 @@ def polygons_nonempty(G: np.ndarray, h: np.ndarray, tol: float = FIRST_STEP_TOL)
 _PAIRS: dict = {}
 
 
+def first_step_table(t: QPTemplate) -> dict:
+    """first_step_halfplanes(t) padded to FIRST_STEP_ROWS rows, as arrays: gpos (K, 2)
+    positions in t.Ax (-1 none), sign (K,), hidx (K, 2) indices into [t.l, t.u] (-1 none),
+    hcoef (K, 2), hpad (K,) (1 on padding rows: 0 . v <= 1).  Python's check and the
+    C controller's tables are both made from it."""
+    K = FIRST_STEP_ROWS
+    gpos, hidx = -np.ones((K, 2), np.intp), -np.ones((K, 2), np.intp)
+    sign, hcoef, hpad = np.zeros(K), np.zeros((K, 2)), np.ones(K)
+    for k, (s, ps, hterms) in enumerate(first_step_halfplanes(t)):
+        sign[k], hpad[k], gpos[k] = s, 0.0, ps
+        for c, (coef, i) in enumerate(hterms):
+            hidx[k, c], hcoef[k, c] = i, coef
+    return {"gpos": gpos, "sign": sign, "hidx": hidx, "hcoef": hcoef, "hpad": hpad}
+
+
 class FirstStepCheck:
     """Which families' first steps are feasible, for templates sharing a TemplateGroup.
 
@@ -423,35 +447,24 @@ class FirstStepCheck:
     """
 
     def __init__(self, templates: list[QPTemplate], group: TemplateGroup):
-        K = FIRST_STEP_ROWS
         out = group.out
         base = out.__array_interface__["data"][0]
 
         def offset(view):  # where a template's Ax / l / u view starts in group.out
             return (view.__array_interface__["data"][0] - base) // out.itemsize
 
-        F = len(templates)
-        self.zero_slot = out.size  # index of an appended 0
-        self.gpos = np.full((F, K, 2), self.zero_slot, dtype=np.intp)
-        self.sign = np.zeros((F, K))
-        self.hidx = np.full((F, K, 2), self.zero_slot, dtype=np.intp)
-        self.hcoef = np.zeros((F, K, 2))
-        self.hpad = np.zeros((F, K))
-        self.hpad[:] = 1.0  # padding rows: 0 . v <= 1
-        self.rows = []
-        for f, t in enumerate(templates):
+        tables = [first_step_table(t) for t in templates]
+        self.zero_slot = out.size  # index of an appended 0: the "none" entries read it
+        self.sign = np.stack([tb["sign"] for tb in tables])
+        self.hcoef = np.stack([tb["hcoef"] for tb in tables])
+        self.hpad = np.stack([tb["hpad"] for tb in tables])
+        gpos, hidx = [], []
+        for t, tb in zip(templates, tables):  # template-local indices -> group.out indices
             ax, lo, up = offset(t.Ax), offset(t.l), offset(t.u)
-            planes = first_step_halfplanes(t)
-            self.rows.append(planes)
-            for k, (s, ps, hterms) in enumerate(planes):
-                self.sign[f, k] = s
-                self.hpad[f, k] = 0.0
-                for c, p in enumerate(ps):
-                    if p >= 0:
-                        self.gpos[f, k, c] = ax + p
-                for c, (coef, i) in enumerate(hterms):
-                    self.hidx[f, k, c] = (lo + i) if i < t.m else (up + i - t.m)
-                    self.hcoef[f, k, c] = coef
+            g, hi = tb["gpos"], tb["hidx"]
+            gpos.append(np.where(g >= 0, ax + g, self.zero_slot))
+            hidx.append(np.where(hi < 0, self.zero_slot, np.where(hi < t.m, lo + hi, up + hi - t.m)))
+        self.gpos, self.hidx = np.stack(gpos), np.stack(hidx)
         self._group = group
         self._ext = np.zeros(out.size + 1)
 

@@ -18,7 +18,7 @@ class ScaledSolver(QPSolver):
     def __init__(self, inner: QPSolver, units):
         self.inner, self.units = inner, units
         self.name = inner.name
-        self._row = 1.0 / np.asarray(units.row, float)
+        self._row = units.row_factors()
         self._col = np.asarray(units.col, float)
         self._Afac = self._Ax = self._l = self._u = None
 
@@ -28,8 +28,7 @@ class ScaledSolver(QPSolver):
         if A.shape != (self._row.size, self._col.size):
             raise ValueError(f"QP of shape {A.shape} does not match its units "
                              f"({self._row.size} rows, {self._col.size} columns)")
-        cols = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
-        self._Afac = self._row[A.indices] * self._col[cols]
+        self._Afac = self.units.a_factors(A)
         D = sp.diags(self._col)
         P_hat = sp.csc_matrix(D @ sp.csc_matrix(P) @ D / self.units.cost)
         q_hat = self._col * np.asarray(q, float) / self.units.cost
