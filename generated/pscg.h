@@ -26,7 +26,9 @@
  * (pscg_real is double, pscg_int long long int, unless defined before inclusion.)
  * arg[i] / res[i] point to dense column-major arrays of the shapes below; iw and w are
  * work arrays owned by the caller (sizes below, in elements; the pointer arrays arg/res
- * need SZ_ARG / SZ_RES slots); mem is 0. Nothing is allocated and no global is
+ * need SZ_ARG / SZ_RES slots); mem is 0. A size the function does not need (0 in
+ * manifest.json) is given as 1, so that `double w[PSCG_<FN>_SZ_W];` is valid C99 (a
+ * zero-size array is not); NULL may be passed instead. Nothing is allocated and no global is
  * written, so concurrent calls with separate work arrays are safe. Returns 0 on success.
  *
  * Units: x = [m, m, rad, m]; u and eps in m/s; x_dot in [m/s, m/s, rad/s, m/s];
@@ -42,8 +44,8 @@
  */
 #define PSCG_DYNAMICS_SZ_ARG 3
 #define PSCG_DYNAMICS_SZ_RES 2
-#define PSCG_DYNAMICS_SZ_IW 0
-#define PSCG_DYNAMICS_SZ_W 0
+#define PSCG_DYNAMICS_SZ_IW 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
+#define PSCG_DYNAMICS_SZ_W 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
 
 /* pscg_hybrid: x_dot of the hybrid plant and the mode code (PSCG_MODE_*) chosen by the motion cone.
  *   arg[0] x: 4 x 1
@@ -54,8 +56,8 @@
  */
 #define PSCG_HYBRID_SZ_ARG 3
 #define PSCG_HYBRID_SZ_RES 2
-#define PSCG_HYBRID_SZ_IW 0
-#define PSCG_HYBRID_SZ_W 0
+#define PSCG_HYBRID_SZ_IW 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
+#define PSCG_HYBRID_SZ_W 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
 
 /* pscg_linearize: one step of linearisation about (x, u): A = [A1 A2 A3] = df_j/dx, B = [B1 B2 B3] = df_j/du,
  *   F = [f1 f2 f3], and the cone rows E dx + D du <= G (rows: stick upper, stick lower,
@@ -73,8 +75,8 @@
  */
 #define PSCG_LINEARIZE_SZ_ARG 4
 #define PSCG_LINEARIZE_SZ_RES 6
-#define PSCG_LINEARIZE_SZ_IW 0
-#define PSCG_LINEARIZE_SZ_W 0
+#define PSCG_LINEARIZE_SZ_IW 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
+#define PSCG_LINEARIZE_SZ_W 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
 
 /* pscg_linearize_n35: pscg_linearize over a horizon: column blocks of step n for each output (serial map).
  *   arg[0] x: 4 x 35
@@ -90,7 +92,7 @@
  */
 #define PSCG_LINEARIZE_N35_SZ_ARG 12
 #define PSCG_LINEARIZE_N35_SZ_RES 18
-#define PSCG_LINEARIZE_N35_SZ_IW 0
+#define PSCG_LINEARIZE_N35_SZ_IW 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */
 #define PSCG_LINEARIZE_N35_SZ_W 4121
 
 #include "pscg_model.h"

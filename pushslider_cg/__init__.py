@@ -1,7 +1,64 @@
 """pushslider_cg: the pusher-slider of Hogan & Rodriguez (WAFR 2016) as generated C and
-real-time Family-of-Modes MPC."""
+real-time Family-of-Modes MPC.
 
-from .params import SliderParams
+The public Python API (documented in docs/api.md)::
 
-__all__ = ["SliderParams"]
+    import pushslider_cg as ps
+
+    ctrl = ps.FOMController(ps.SliderParams(), ps.MPCSettings())
+    plant = ps.Plant(ps.SliderParams(mu_p=0.25))
+    Xs, Us = ps.straight_nominal((0.0, 0.0), 0.0, 0.05, N=35, h=0.03)
+    u = ctrl.control(x, Xs, Us).u        # x = [x m, y m, theta rad, p_y m]
+    x = plant.step(x, u, 0.03).x
+
+Units are SI and angles are radians in Python (and in the generated C); only the TOML
+configuration and the command line give angles in degrees (``theta deg`` entries of
+``perturbation``, ``noise_std``, ``push_max``).  Names match the TOML keys
+(``SliderParams(c=...)`` is the ``c`` of ``[plant]`` / ``[model]``; ``MPCSettings``
+fields are the ``[mpc]`` keys).
+
+Everything but the settings classes is imported on first use, so ``import
+pushslider_cg`` stays cheap and never imports matplotlib.
+"""
+
+from .params import MPCSettings, SliderParams
+
 __version__ = "0.1.0"
+
+# name -> module that defines it (imported on first access, PEP 562)
+_LAZY = {
+    # the controller and the plant
+    "FOMController": "fom", "ControlResult": "fom",
+    "Plant": "plant", "StepResult": "plant",
+    # closed loop and metrics
+    "run_closed_loop": "simulate", "summarize": "simulate", "RunLog": "simulate", "Tick": "simulate",
+    "tick_count": "simulate",
+    # scenarios and nominal trajectories
+    "make_scenario": "scenarios", "straight_nominal": "scenarios", "SCENARIOS": "scenarios",
+    # disturbances and the configuration files of the commands
+    "DisturbanceSettings": "disturbances",
+    "RunConfig": "config", "load_config": "config",
+    # the generated C controller through ctypes (compiled on first use)
+    "CFOMController": "ccontroller",
+    # the reference planner (targets / poses: reference = "path") and its tracker
+    "plan_path": "planner", "Plan": "planner", "PlannerSettings": "planner", "Goal": "planner",
+    "PlanningError": "planner", "PathTracker": "tracking",
+}
+_RENAMED = {"load_config": "load"}  # public name -> name in its module
+
+__all__ = ["SliderParams", "MPCSettings", *_LAZY]
+
+
+def __getattr__(name):
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'pushslider_cg' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{module}", __name__), _RENAMED.get(name, name))
+    globals()[name] = value  # next time without __getattr__
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

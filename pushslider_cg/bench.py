@@ -21,7 +21,7 @@ import numpy as np
 from .fom import FOMController
 from .params import MPCSettings, SliderParams
 from .plant import Plant
-from .scenarios import make_scenario
+from .scenarios import make_scenario, paper_experiment
 from .simulate import RecordingController, run_closed_loop
 
 PARTS = ("linearize", "update", "solve", "tick")
@@ -29,7 +29,7 @@ PARTS = ("linearize", "update", "solve", "tick")
 
 def replay_states(scenario: str, settings: MPCSettings) -> list:
     rec = RecordingController(FOMController(settings=settings))
-    run_closed_loop(make_scenario(scenario), rec, Plant())
+    run_closed_loop(paper_experiment(scenario), rec, Plant())  # the paper's runs, as the README table
     return rec.calls
 
 
@@ -172,13 +172,38 @@ def call_overhead(N: int, calls: int = 2000) -> list:
 
 
 def _bench_miqp(slider, settings, states, n_ticks: int, scenario, progress) -> list:
-    """The MIQP controller at its defaults (Bonmin B-BB), on n_ticks evenly sampled ticks."""
+    """The MIQP controller at its defaults: ``miqp-bnb`` (branch and bound, every replayed
+    tick in order, as in closed loop) and ``miqp-bonmin`` (Bonmin B-BB, n_ticks evenly
+    sampled ticks)."""
     from . import miqp
 
+    rows = _bench_miqp_bnb(slider, settings, states, scenario, progress)
     if not miqp.bonmin_available():
-        progress(f"[{scenario}] MIQP skipped: CasADi has no Bonmin plugin")
-        return []
-    ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings())
+        progress(f"[{scenario}] miqp-bonmin skipped: CasADi has no Bonmin plugin")
+        return rows
+    return rows + _bench_miqp_bonmin(slider, settings, states, n_ticks, scenario, progress)
+
+
+def _bench_miqp_bnb(slider, settings, states, scenario, progress) -> list:
+    from . import miqp
+
+    ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings(solver="bnb"))
+    progress(f"[{scenario}] timing miqp-bnb on {len(states)} ticks ...")
+    times, qps = [], []
+    for x0, Xs, Us in states:
+        dt, _ = _timed(lambda: ctrl.control(x0, Xs, Us))
+        times.append(dt)
+        qps.append(ctrl.last_bnb.nodes)
+    return [{"name": "miqp-bnb", "part": "tick", "scenario": scenario, **stats_us(times),
+             "period_multiple": float(np.median(times)) / settings.h, "miqp_proven": ctrl.miqp_proven,
+             "miqp_limited": ctrl.miqp_limited, "qp_solves_median": float(np.median(qps)),
+             "qp_solves_max": int(max(qps))}]
+
+
+def _bench_miqp_bonmin(slider, settings, states, n_ticks: int, scenario, progress) -> list:
+    from . import miqp
+
+    ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings(solver="bonmin"))
     idx = np.linspace(0, len(states) - 1, n_ticks).astype(int)
     progress(f"[{scenario}] timing miqp-bonmin on {len(idx)} sampled ticks (seconds each) ...")
     times = [_timed(lambda i=i: ctrl.control(*states[i]))[0] for i in idx]
@@ -243,14 +268,14 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
     that load changes hit all alike.  Every row also gives the first-input
     difference to the Python FOMController with the project's settings on the same ticks
     (du0_vs_fom_osqp_*, m/s; both controllers fresh, one pass)."""
-    from . import ccontroller
+    from . import ccontroller, native
 
     loose = _solver_settings("osqp-loose", settings)[1]
     variants = [("fom-osqp-c", settings, 1), ("fom-osqp-c-2t", settings, 2),
                 ("fom-osqp-loose-c", loose, 1), ("fom-osqp-loose-c-2t", loose, 2),
                 ("fom-osqp-raw-c-2t", _solver_settings("osqp-raw", settings)[1], 2)]
-    progress(f"[{scenario}] timing {', '.join(v[0] for v in variants)} (the tick in C; builds build/controller*/ "
-             f"if needed) ...")
+    progress(f"[{scenario}] timing {', '.join(v[0] for v in variants)} (the tick in C; builds the controllers in "
+             f"{native.build_dir()}/controller*/ if needed) ...")
     ctrls = {}
     try:
         for name, st, nt in variants:
@@ -327,33 +352,41 @@ def format_table(out: dict) -> str:
     return "\n".join(lines)
 
 
+BENCH_SOLVERS = ("osqp", "osqp-tight", "osqp-loose", "osqp-raw", "clarabel", "c", "miqp")
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0])
-    ap.add_argument("--scenarios", default="line,targets", help="comma-separated (default line,targets)")
-    ap.add_argument("--solvers", default="osqp,osqp-tight,osqp-loose,osqp-raw,clarabel,c,miqp",
+    from .user_input import check_output_file, unknown_message
+
+    ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0],
+                                 formatter_class=argparse.ArgumentDefaultsHelpFormatter)
+    ap.add_argument("--scenarios", default="line,targets", help="comma-separated")
+    ap.add_argument("--solvers", default=",".join(BENCH_SOLVERS),
                     help="comma-separated: osqp (our defaults: eps 1e-5, polish, unit-scaled QP), "
                          "osqp-loose (OSQP's default tolerances: eps 1e-3, no polish, unit-scaled QP), "
                          "osqp-tight (eps 1e-7), osqp-raw (every OSQP default: also its Ruiz scaling), "
                          "clarabel, c (the whole tick in the generated C controller), "
-                         "miqp (Bonmin at its defaults, on --miqp-ticks sampled ticks)")
-    ap.add_argument("--miqp-ticks", type=int, default=8, help="ticks timed for miqp (default 8)")
-    ap.add_argument("--N", type=int, default=35, help="horizon (default 35)")
-    ap.add_argument("--reps", type=int, default=3, help="replays of the recorded ticks per solver (default 3)")
-    ap.add_argument("--warmup", type=int, default=5, help="ticks excluded at the start (default 5)")
-    ap.add_argument("--ref-ticks", type=int, default=40, help="ticks of the reference implementation (default 40)")
-    ap.add_argument("--json", type=Path, default=None, help="write the results as JSON")
+                         "miqp (miqp-bnb on every tick, miqp-bonmin at its defaults on --miqp-ticks sampled ticks)")
+    ap.add_argument("--miqp-ticks", type=int, default=8, help="ticks timed for miqp")
+    ap.add_argument("--N", type=int, default=35, help="horizon")
+    ap.add_argument("--reps", type=int, default=3, help="replays of the recorded ticks per solver")
+    ap.add_argument("--warmup", type=int, default=5, help="ticks excluded at the start")
+    ap.add_argument("--ref-ticks", type=int, default=40, help="ticks of the reference implementation")
+    ap.add_argument("--json", type=Path, default=None, help="write the results as JSON to this file")
     args = ap.parse_args(argv)
     scen = [s.strip() for s in args.scenarios.split(",") if s.strip()]
     solvers = [s.strip() for s in args.solvers.split(",") if s.strip()]
     try:
         for s in scen:
             make_scenario(s)
-        bad = [s for s in solvers if s not in ("osqp", "osqp-tight", "osqp-loose", "clarabel", "c", "osqp-raw", "miqp")]
+        bad = [s for s in solvers if s not in BENCH_SOLVERS]
         if bad:
-            raise ValueError(f"unknown solver(s) {bad}")
+            raise ValueError("--solvers: " + unknown_message("", bad, BENCH_SOLVERS, what="solver"))
         MPCSettings(N=args.N)
         if args.reps < 1 or args.warmup < 0:
-            raise ValueError("--reps must be >= 1 and --warmup >= 0")
+            raise ValueError(f"--reps must be >= 1 and --warmup >= 0, got {args.reps} and {args.warmup}")
+        if args.json is not None:  # before the long work
+            check_output_file(args.json, "--json")
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

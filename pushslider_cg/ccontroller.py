@@ -279,7 +279,7 @@ def closed_loop_ticks(scenario_name: str, slider: SliderParams | None = None, se
     from .fom import FOMController
 
     slider = slider or SliderParams()
-    sc = scenarios.make_scenario(scenario_name)
+    sc = scenarios.paper_experiment(scenario_name)
     settings = settings or (MPCSettings(v_t_max=0.3) if scenario_name == "targets" else MPCSettings())
     rec = simulate.RecordingController(controller or FOMController(slider, settings))
     log = simulate.run_closed_loop(sc, rec, plant.Plant(slider))

@@ -17,7 +17,7 @@ import casadi as ca
 
 from . import model
 
-LIB_NAME = "pscg_model"  # generated/pscg_model.c, .h; build/libpscg_model.so
+LIB_NAME = "pscg_model"  # generated/pscg_model.c, .h; <build dir>/libpscg_model.so (native.py)
 DEFAULT_HORIZON = 35  # the paper's N: a batched linearisation is emitted for it
 HEADER_GUARD = "PSCG_MODEL_H"
 
@@ -140,7 +140,9 @@ def _doc_header(funs: dict[str, ca.Function], model_hash: str, c_text: str) -> s
         " * (pscg_real is double, pscg_int long long int, unless defined before inclusion.)",
         " * arg[i] / res[i] point to dense column-major arrays of the shapes below; iw and w are",
         " * work arrays owned by the caller (sizes below, in elements; the pointer arrays arg/res",
-        " * need SZ_ARG / SZ_RES slots); mem is 0. Nothing is allocated and no global is",
+        " * need SZ_ARG / SZ_RES slots); mem is 0. A size the function does not need (0 in",
+        " * manifest.json) is given as 1, so that `double w[PSCG_<FN>_SZ_W];` is valid C99 (a",
+        " * zero-size array is not); NULL may be passed instead. Nothing is allocated and no global is",
         " * written, so concurrent calls with separate work arrays are safe. Returns 0 on success.",
         " *",
         " * Units: x = [m, m, rad, m]; u and eps in m/s; x_dot in [m/s, m/s, rad/s, m/s];",
@@ -158,10 +160,18 @@ def _doc_header(funs: dict[str, ca.Function], model_hash: str, c_text: str) -> s
                 lines.append(f" *   {'arg' if kind == 'inputs' else 'res'}[{i}] {io['name']}: {r} x {c}")
         lines.append(" */")
         for k, v in sig["work"].items():
-            lines.append(f"#define {up}_{k.upper()} {v}")
+            lines.append(_size_macro(f"{up}_{k.upper()}", v))
         lines.append("")
     lines += [f'#include "{LIB_NAME}.h"', "", "#endif /* PSCG_H */", ""]
     return "\n".join(lines)
+
+
+def _size_macro(name: str, size: int) -> str:
+    """A work-size macro, at least 1: C99 has no zero-size arrays (the true size stays in the
+    manifest)."""
+    if size > 0:
+        return f"#define {name} {size}"
+    return f"#define {name} 1 /* none needed (0); 1 keeps arrays of this size valid C, NULL works too */"
 
 
 _DOCS = {

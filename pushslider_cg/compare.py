@@ -4,17 +4,27 @@ Runs a FOM closed loop (the paper's controller) on a scenario, samples every k-t
 and at each sampled tick solves, from the same measured state and the same nominal,
 with the same horizon (the MIQP's N):
 
-* the MIQP (Bonmin, ``miqp.MIQPController``: its cost is that of the QP of the
-  schedule it chose, re-solved with Clarabel);
+* the MIQP (``miqp.MIQPController``; ``--solver bnb``, the default: branch and bound over
+  mode schedules, ``bnb.py``, proven optimal or stopped by its limits; ``--solver bonmin``:
+  the big-M MIQP through Bonmin, its cost that of the QP of the schedule it chose,
+  re-solved with Clarabel);
+* with ``--check-against bonmin``, also Bonmin on the same tick: both optima side by side
+  (a tick where Bonmin hit its time limit is reported as unchecked);
 * each requested family set (``families.family_set``: "paper", "k5", "ud4", ...), all
   QPs with Clarabel, the lowest cost wins.
 
 It reports per tick the gap (J_FOM - J_MIQP) / J_MIQP of each family set, the winning
 schedules and the solve times; then the median and worst gap and the median solve
 times; as a table on stdout and, with --json, in a file.  Progress goes to stderr.
+A tick whose MIQP was not proven optimal (bnb at its node / time limit, Bonmin's
+LIMIT_EXCEEDED) is listed as such and kept out of the gap statistics.
 
 Ticks whose MIQP cost is below --j-floor (the slider on its nominal, J ~ 0) have no
 meaningful relative gap and are counted as "trivial" instead.
+
+``--closed-loop`` instead runs the scenario twice, under FOM and under the MIQP (bnb), and
+reports the closed-loop difference: the accumulated stage cost, final errors, settle time,
+target times and the tick times.
 """
 from __future__ import annotations
 
@@ -30,6 +40,8 @@ from .params import MPCSettings, SliderParams
 
 EXAMPLES = """\
 examples:
+  python -m pushslider_cg.compare --scenario both --every 4 --check-against bonmin --json agree.json
+  python -m pushslider_cg.compare --scenario both --closed-loop --json closed.json
   python -m pushslider_cg.compare --scenario line --every 5 --json line_gap.json
   python -m pushslider_cg.compare --scenario both --families paper,k5,ud4 --json gap.json
   python -m pushslider_cg.compare --scenario targets --N 10 --blocks 1,2,3,4 --time-limit 20
@@ -75,25 +87,48 @@ def _times(values) -> dict:
     return {"median": float(np.median(v)), "p95": float(np.percentile(v, 95)), "max": float(v.max())}
 
 
+def _proven(status: str) -> bool:
+    """Was the MIQP of a tick solved to optimality?  bnb: "optimal"; Bonmin: SUCCESS (also
+    after the cutoff was confirmed) or trivial; not on LIMIT_EXCEEDED or any failure."""
+    st = str(status)
+    return st == "optimal" or st.startswith("trivial") or (
+        ("SUCCESS" in st or st.startswith("cutoff not beaten")) and "LIMIT" not in st)
+
+
+def _status_word(status: str, ok: bool) -> str:
+    """optimal / limit / failed (the JSON field miqp_status / bonmin_status)."""
+    if not ok:
+        return "failed"
+    return "optimal" if _proven(status) else "limit"
+
+
 def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, loop_N: int | None = None,
                      slider: SliderParams | None = None, duration: float | None = None, j_floor: float = 1e-9,
-                     progress=None) -> dict:
+                     check_against: str | None = None, progress=None) -> dict:
+    from dataclasses import replace
+
+    from .families import paper_families
     from .fom import FOMController
     from .miqp import MIQPController
     from .plant import Plant
-    from .scenarios import make_scenario
+    from .scenarios import paper_experiment
     from .simulate import run_closed_loop
     from .solvers import make_solver
 
     slider = slider or SliderParams()
     base = _mpc_settings(name, loop_N)
     kw = {"duration": duration} if duration else {}
-    scenario = make_scenario(name, **kw)
+    scenario = paper_experiment(name, **kw)  # the paper's runs (targets: straight to each target)
     mc = MIQPController(slider=slider, settings=base, miqp=miqp_settings)
+    ref = None
+    if check_against == "bonmin":
+        ref = MIQPController(slider=slider, settings=base, miqp=replace(miqp_settings, solver="bonmin"))
     N = mc.settings.N
     fams = {s: FOMController(slider, mc.settings, families=family_set(s, N),
                              solver_factory=lambda: make_solver("clarabel")) for s in sets}
-    representable = {s: all(mc.problem.representable(f) for f in fams[s].families.values()) for s in sets}
+    paper = fams.get("paper") or FOMController(slider, mc.settings, families=paper_families(N),
+                                               solver_factory=lambda: make_solver("clarabel"))
+    representable = {s: all(mc.representable(f) for f in fams[s].families.values()) for s in sets}
 
     loop = FOMController(slider, base)
     rec = _Recorder(loop, scenario, N, every)
@@ -103,23 +138,46 @@ def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, l
     if progress:
         progress(f"{name}: FOM closed loop (N = {base.N}) {len(log.ticks)} ticks in {loop_s:.1f} s "
                  f"({log.stop_reason}); {len(rec.samples)} sampled ticks, MIQP N = {N}, "
-                 f"blocks {list(mc.problem.blocks)}")
+                 f"blocks {list(mc.blocks)}, solver {miqp_settings.solver}"
+                 + (", checked against Bonmin" if ref else ""))
     rows = []
     for i, (k, t, x, Xm, Um) in enumerate(rec.samples):
         r = mc.control(x, Xm, Um)
         ok = r.fallback is None
+        st = r.statuses["miqp"]
+        proven = ok and _proven(st)
         Jm = r.costs["miqp"] if ok else float("nan")
-        row = {"tick": k, "t": round(t, 4), "x": [float(v) for v in x],
-               "miqp": {"ok": ok, "cost": Jm, "cost_bonmin": r.costs.get("miqp_bonmin"),
-                        "schedule": r.family if ok else None, "status": r.statuses["miqp"],
-                        "solve_time_s": r.solve_times_s["miqp"], "cutoff": mc.last.cutoff}}
+        pr = paper.control(x, Xm, Um)
+        row = {"tick": k, "t": round(t, 4), "scenario": name, "x": [float(v) for v in x],
+               "fom_cost": pr.costs[pr.family] if pr.family else float("nan"),
+               "miqp_cost": Jm, "miqp_status": _status_word(st, ok), "miqp_solver": miqp_settings.solver,
+               "miqp_time_s": r.solve_times_s["miqp"],
+               "miqp": {"ok": ok, "proven": proven, "cost": Jm, "cost_bonmin": r.costs.get("miqp_bonmin"),
+                        "schedule": r.family if ok else None, "status": st,
+                        "solve_time_s": r.solve_times_s["miqp"], "cutoff": mc.last.cutoff if mc.last else None}}
+        if mc.last_bnb is not None:
+            b = mc.last_bnb
+            row["miqp"].update(bound=b.bound, gap=b.gap, qp_solves=b.nodes)
+        if ref is not None:
+            rr = ref.control(x, Xm, Um)
+            rok = rr.fallback is None
+            rst = rr.statuses["miqp"]
+            Jr = rr.costs["miqp"] if rok else float("nan")
+            checked = rok and _proven(rst) and proven
+            both_trivial = checked and Jm < j_floor and Jr < j_floor  # J ~ 0: no relative difference
+            diff = (Jm - Jr) / max(abs(Jr), 1e-300) if checked and not both_trivial else None
+            row.update(bonmin_cost=Jr, bonmin_status=_status_word(rst, rok), bonmin_status_text=rst,
+                       bonmin_time_s=rr.solve_times_s["miqp"], bonmin_schedule=rr.family if rok else None,
+                       checked=checked, rel_diff=diff, both_trivial=both_trivial,
+                       # the bnb optimum is never above Bonmin's point (any feasible point bounds it)
+                       not_above_bonmin=bool(rok and ok and Jm <= Jr * (1 + 1e-6) + 1e-12))
         for s, fc in fams.items():
-            fr = fc.control(x, Xm, Um)
+            fr = pr if fc is paper else fc.control(x, Xm, Um)
             Jf = fr.costs[fr.family] if fr.family else float("nan")
-            if ok and Jm >= j_floor and np.isfinite(Jf):
+            if proven and Jm >= j_floor and np.isfinite(Jf):
                 gap = (Jf - Jm) / Jm
             else:
-                gap = None
+                gap = None  # not proven optimal (time / node limit), failed, or trivial
             row[s] = {"cost": Jf, "family": fr.family,
                       "schedule": schedule_label(fc.families[fr.family]) if fr.family else None,
                       "gap": gap, "trivial": bool(ok and Jm < j_floor),
@@ -127,16 +185,37 @@ def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, l
         rows.append(row)
         if progress:
             gaps = "  ".join(f"{s} {_fmt_gap(row[s]['gap'])}" for s in sets)
+            chk = ""
+            if ref is not None:
+                chk = (f"  Bonmin J = {row['bonmin_cost']:.6g} ({row['bonmin_status']}, {row['bonmin_time_s']:.2f} s)"
+                       + (" UNCHECKED" if not row["checked"] else " both trivial" if row["both_trivial"]
+                          else f" rel diff {row['rel_diff']:+.1e}"))
             progress(f"  [{i + 1}/{len(rec.samples)}] t = {t:5.2f} s  MIQP {row['miqp']['schedule'] or 'FAILED'} "
-                     f"J = {Jm:.4g} in {row['miqp']['solve_time_s']:.2f} s  gap: {gaps}")
-    summary = {"scenario": name, "loop_N": base.N, "miqp_N": N, "blocks": list(mc.problem.blocks),
+                     f"J = {Jm:.6g} ({row['miqp_status']}) in {1e3 * row['miqp_time_s']:.1f} ms  gap: {gaps}{chk}")
+    summary = {"scenario": name, "loop_N": base.N, "miqp_N": N, "blocks": list(mc.blocks),
+               "miqp_solver": miqp_settings.solver,
                "miqp_settings": miqp_settings.to_dict(), "every": every, "sampled_ticks": len(rows),
                "loop_ticks": len(log.ticks), "loop_stop": log.stop_reason,
                "miqp_failures": sum(1 for r in rows if not r["miqp"]["ok"]),
+               "miqp_not_proven": [r["t"] for r in rows if r["miqp"]["ok"] and not r["miqp"]["proven"]],
                "trivial_ticks": sum(1 for r in rows if r["miqp"]["ok"] and r["miqp"]["cost"] < j_floor),
                # solve times over the non-trivial ticks (trivial ones need no Bonmin call)
                "miqp_solve_s": _times(r["miqp"]["solve_time_s"] for r in rows if not _trivial(r, j_floor)),
                "sets": {}}
+    if ref is not None:
+        chk = [r for r in rows if r["checked"] and not r["both_trivial"]]
+        diffs = [abs(r["rel_diff"]) for r in chk]
+        summary["check"] = {
+            "against": "bonmin", "checked": len(chk), "both_trivial": sum(1 for r in rows if r["both_trivial"]),
+            "unchecked": sum(1 for r in rows if not r["checked"]),
+            "unchecked_t": [r["t"] for r in rows if not r["checked"]],
+            "agree_1e-6": sum(1 for d in diffs if d <= 1e-6),
+            "disagree": [{"t": r["t"], "miqp_cost": r["miqp_cost"], "bonmin_cost": r["bonmin_cost"],
+                          "rel_diff": r["rel_diff"], "miqp_schedule": r["miqp"]["schedule"],
+                          "bonmin_schedule": r["bonmin_schedule"]} for r in chk if abs(r["rel_diff"]) > 1e-6],
+            "max_abs_rel_diff": max(diffs) if diffs else None,
+            "never_above_bonmin": all(r["not_above_bonmin"] for r in rows if r["miqp"]["ok"]),
+            "bonmin_solve_s": _times(r["bonmin_time_s"] for r in rows)}
     for s in sets:
         gaps = [r[s]["gap"] for r in rows]
         summary["sets"][s] = {
@@ -159,14 +238,22 @@ def _fmt_gap(g) -> str:
 def format_table(res: dict, sets: list[str]) -> str:
     s, rows = res["summary"], res["ticks"]
     out = [f"scenario {s['scenario']}: FOM loop N = {s['loop_N']}, {s['loop_ticks']} ticks ({s['loop_stop']}); "
-           f"MIQP N = {s['miqp_N']}, blocks {s['blocks']}, every {s['every']} ticks: {s['sampled_ticks']} samples"]
-    head = f"{'t [s]':>6}  {'MIQP schedule':<24} {'J_MIQP':>10} {'t_MIQP':>7}"
+           f"MIQP ({s['miqp_solver']}) N = {s['miqp_N']}, blocks {s['blocks']}, every {s['every']} ticks: "
+           f"{s['sampled_ticks']} samples"]
+    check = "check" in s
+    head = f"{'t [s]':>6}  {'MIQP schedule':<24} {'J_MIQP':>10} {'status':>7} {'t ms':>8}"
+    if check:
+        head += f"  | {'J_Bonmin':>10} {'status':>7} {'t s':>6} {'rel diff':>9}"
     for name in sets:
         head += f"  | {name + ' winner':<18} {'gap':>7} {'t_QP ms':>8}"
     out.append(head)
     for r in rows:
         m = r["miqp"]
-        line = f"{r['t']:6.2f}  {(m['schedule'] or 'FAILED ' + m['status'])[:24]:<24} {m['cost']:10.4g} {m['solve_time_s']:7.2f}"
+        line = (f"{r['t']:6.2f}  {(m['schedule'] or 'FAILED ' + m['status'])[:24]:<24} {m['cost']:10.4g} "
+                f"{r['miqp_status']:>7} {1e3 * m['solve_time_s']:8.2f}")
+        if check:
+            d = "unchecked" if not r["checked"] else "trivial" if r["both_trivial"] else f"{r['rel_diff']:+9.1e}"
+            line += f"  | {r['bonmin_cost']:10.4g} {r['bonmin_status']:>7} {r['bonmin_time_s']:6.2f} {d:>9}"
         for name in sets:
             e = r[name]
             line += f"  | {(e['schedule'] or '-')[:18]:<18} {_fmt_gap(e['gap']):>7} {1e3 * e['solve_time_s']:8.2f}"
@@ -174,9 +261,25 @@ def format_table(res: dict, sets: list[str]) -> str:
     out.append("")
     ms = s["miqp_solve_s"]
     if ms["median"] is not None:
-        out.append(f"MIQP solve time (non-trivial ticks): median {ms['median']:.2f} s, p95 {ms['p95']:.2f} s, "
-                   f"max {ms['max']:.2f} s; failures (no feasible point in time) {s['miqp_failures']}; "
-                   f"trivial ticks {s['trivial_ticks']}")
+        out.append(f"MIQP solve time ({s['miqp_solver']}, non-trivial ticks): median {1e3 * ms['median']:.2f} ms, "
+                   f"p95 {1e3 * ms['p95']:.2f} ms, max {1e3 * ms['max']:.2f} ms; failures (no feasible point) "
+                   f"{s['miqp_failures']}; trivial ticks {s['trivial_ticks']}")
+    if s["miqp_not_proven"]:
+        out.append(f"NOT PROVEN optimal (time / node limit) at t = {s['miqp_not_proven']} s: "
+                   f"{len(s['miqp_not_proven'])} ticks, kept out of the gap statistics")
+    if check:
+        c = s["check"]
+        bt = c["bonmin_solve_s"]
+        mx = "-" if c["max_abs_rel_diff"] is None else f"{c['max_abs_rel_diff']:.1e}"
+        out.append(f"check against Bonmin: {c['checked']} ticks checked, {c['agree_1e-6']} agree to 1e-6 relative "
+                   f"(max |rel diff| {mx}), {c['both_trivial']} both at J < j_floor, "
+                   f"{c['unchecked']} unchecked (Bonmin or the MIQP not proven)"
+                   + (f" at t = {c['unchecked_t']}" if c["unchecked"] else "")
+                   + f"; MIQP never above Bonmin's point: {c['never_above_bonmin']}; Bonmin time median "
+                   + (f"{bt['median']:.2f} s, max {bt['max']:.2f} s" if bt["median"] is not None else "-"))
+        for d in c["disagree"]:
+            out.append(f"  disagree at t = {d['t']}: MIQP {d['miqp_cost']:.9g} ({d['miqp_schedule']}), "
+                       f"Bonmin {d['bonmin_cost']:.9g} ({d['bonmin_schedule']}), rel diff {d['rel_diff']:+.1e}")
     for name in sets:
         e = s["sets"][name]
         g, t = e["gap"], e["solve_s"]
@@ -190,6 +293,89 @@ def format_table(res: dict, sets: list[str]) -> str:
     return "\n".join(out)
 
 
+class _StageCost:
+    """Wraps a controller; accumulates the MPC stage cost of the applied step,
+    (x - x*)' Q (x - x*) + (u - u*)' R (u - u*) against the nominal of each tick."""
+
+    def __init__(self, inner):
+        self.inner, self.settings = inner, inner.settings
+        self.Q, self.R = np.array(inner.settings.Q, float), np.array(inner.settings.R, float)
+        self.total = 0.0
+
+    def control(self, x, Xs, Us):
+        r = self.inner.control(x, Xs, Us)
+        ex, eu = np.asarray(x, float) - Xs[:, 0], np.asarray(r.u, float) - Us[:, 0]
+        self.total += float(ex @ (self.Q * ex) + eu @ (self.R * eu))
+        return r
+
+
+def closed_loop(name: str, *, miqp_settings, loop_N: int | None = None, duration: float | None = None,
+                slider: SliderParams | None = None, progress=None) -> dict:
+    """FOM and the MIQP, each in closed loop on the same scenario: the difference."""
+    from .fom import FOMController
+    from .miqp import MIQPController
+    from .plant import Plant
+    from .scenarios import paper_experiment
+    from .simulate import run_closed_loop, summarize
+
+    slider = slider or SliderParams()
+    base = _mpc_settings(name, loop_N)
+    kw = {"duration": duration} if duration else {}
+    out = {"scenario": name}
+    for mode in ("fom", "miqp"):
+        scenario = paper_experiment(name, **kw)
+        ctrl = FOMController(slider, base) if mode == "fom" else MIQPController(slider=slider, settings=base,
+                                                                                 miqp=miqp_settings)
+        wrapped = _StageCost(ctrl)
+        t0 = time.perf_counter()
+        log = run_closed_loop(scenario, wrapped, Plant(slider))
+        wall = time.perf_counter() - t0
+        label = "osqp" if mode == "fom" else miqp_settings.solver
+        sm = summarize(log, scenario, mode, label)
+        res = {"stage_cost_sum": wrapped.total, "ticks": sm["ticks"], "tick_ms": sm["tick_ms"],
+               "stop_reason": sm["stop_reason"], "success": sm.get("success"), "wall_s": wall,
+               "fallbacks": sm["fallbacks"]}
+        for k in ("final_error", "settle_time_s", "targets_reached", "targets_reached_at_s"):
+            if k in sm:
+                res[k] = sm[k]
+        if mode == "miqp":
+            res.update(miqp_proven=getattr(ctrl, "miqp_proven", None), miqp_limited=getattr(ctrl, "miqp_limited", None),
+                       miqp_fallbacks=ctrl.miqp_fallbacks, miqp_N=ctrl.settings.N, blocks=list(ctrl.blocks))
+        out[mode] = res
+        if progress:
+            progress(f"{name}/{mode}: {sm['ticks']} ticks, stage cost sum {wrapped.total:.6g}, "
+                     f"tick median {sm['tick_ms']['median']:.2f} ms, max {sm['tick_ms']['max']:.2f} ms")
+    f, m = out["fom"]["stage_cost_sum"], out["miqp"]["stage_cost_sum"]
+    out["stage_cost_rel_diff"] = (f - m) / m if m > 0 else None  # > 0: FOM accumulates more
+    return out
+
+
+def format_closed_loop(res: dict) -> str:
+    lines = [f"scenario {res['scenario']}: closed loop, FOM (paper families) against the MIQP "
+             f"(N = {res['miqp']['miqp_N']}, blocks {res['miqp']['blocks']})"]
+    for mode in ("fom", "miqp"):
+        r = res[mode]
+        tm = r["tick_ms"]
+        parts = [f"stage cost sum {r['stage_cost_sum']:.6g}", f"{r['ticks']} ticks ({r['stop_reason']})",
+                 f"tick median {tm['median']:.2f} ms, p95 {tm['p95']:.2f} ms, max {tm['max']:.2f} ms"]
+        e = r.get("final_error")
+        if isinstance(e, dict) and "x" in e:  # line: against the reference
+            parts.append(f"final error x {1e3 * e['x']:+.2f} mm, y {1e3 * e['y']:+.2f} mm, theta {e['theta_deg']:+.2f} deg")
+            st = r.get("settle_time_s")
+            parts.append("not settled" if st is None else f"settled {st:.2f} s after the perturbation")
+        elif e is not None:
+            parts.append(f"final error {e}")
+        if "targets_reached_at_s" in r:
+            parts.append(f"targets reached {r.get('targets_reached')} at {r['targets_reached_at_s']} s")
+        if mode == "miqp" and r.get("miqp_proven") is not None:
+            parts.append(f"proven {r['miqp_proven']}, limited {r['miqp_limited']}, fallbacks {r['miqp_fallbacks']}")
+        lines.append(f"  {mode:>4}: " + "; ".join(parts))
+    d = res["stage_cost_rel_diff"]
+    if d is not None:
+        lines.append(f"  FOM accumulates {100 * d:+.2f} % stage cost against the MIQP")
+    return "\n".join(lines)
+
+
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m pushslider_cg.compare", description=__doc__.splitlines()[0].split(": ", 1)[1],
                                  epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -199,7 +385,13 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--N", type=int, default=None, help="MIQP (and comparison) horizon (default: the loop's, 35)")
     ap.add_argument("--blocks", default=None,
                     help="mode blocks, e.g. 1,1,1,1,1,5, 'none' (one per step) or 'auto' (default: [1, 1, N-2])")
-    ap.add_argument("--time-limit", type=float, default=None, help="Bonmin time limit per solve [s]")
+    ap.add_argument("--solver", default="bnb", choices=["bnb", "bonmin"], help="MIQP solver (default bnb)")
+    ap.add_argument("--check-against", default=None, choices=["bonmin"],
+                    help="also solve every sampled tick with Bonmin and compare the optima")
+    ap.add_argument("--closed-loop", action="store_true",
+                    help="run FOM and the MIQP each in closed loop and report the difference")
+    ap.add_argument("--time-limit", type=float, default=None, help="MIQP time limit per solve [s] (both solvers)")
+    ap.add_argument("--node-limit", type=int, default=None, help="bnb: QP solves per tick at most")
     ap.add_argument("--algorithm", default=None, help="Bonmin algorithm (default B-BB)")
     ap.add_argument("--no-cutoff", action="store_true", help="do not pass the paper-FOM cost as Bonmin's cutoff")
     ap.add_argument("--loop-N", type=int, default=None, help="horizon of the FOM closed loop (default 35)")
@@ -213,12 +405,20 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     from . import miqp
+    from .user_input import check_output_file
 
-    try:
-        miqp.require_bonmin()
-    except RuntimeError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 1
+    if args.json is not None:  # before the long work: an unwritable path is a mistake, exit 2
+        try:
+            check_output_file(args.json, "--json")
+        except ValueError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
+    if args.solver == "bonmin" or args.check_against == "bonmin":
+        try:
+            miqp.require_bonmin()
+        except RuntimeError as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 1
     d = {}
     if args.N is not None:
         d["N"] = args.N
@@ -229,6 +429,9 @@ def main(argv=None) -> int:
         except ValueError:
             print(f"error: --blocks expects comma-separated integers or 'none', got {args.blocks!r}", file=sys.stderr)
             return 2
+    d["solver"] = args.solver
+    if args.node_limit is not None:
+        d["node_limit"] = args.node_limit
     if args.time_limit is not None:
         d["time_limit_s"] = args.time_limit
     if args.algorithm is not None:
@@ -249,10 +452,15 @@ def main(argv=None) -> int:
     prog = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     results = {}
     for name in names:
-        res = compare_scenario(name, miqp_settings=ms, sets=sets, every=args.every, loop_N=args.loop_N,
-                               duration=args.duration, j_floor=args.j_floor, progress=prog)
+        if args.closed_loop:
+            res = closed_loop(name, miqp_settings=ms, loop_N=args.loop_N, duration=args.duration, progress=prog)
+            print(format_closed_loop(res))
+        else:
+            res = compare_scenario(name, miqp_settings=ms, sets=sets, every=args.every, loop_N=args.loop_N,
+                                   duration=args.duration, j_floor=args.j_floor, check_against=args.check_against,
+                                   progress=prog)
+            print(format_table(res, sets))
         results[name] = res
-        print(format_table(res, sets))
         print()
     if args.json:
         with open(args.json, "w") as f:

@@ -1,26 +1,35 @@
 """Run configuration: TOML file + ``--set SECTION.KEY=VALUE`` overrides, validated.
 
-Sections: ``[scenario]`` (line: perturbation [x, y, theta_deg, p_y], perturb_at_x,
-duration, velocity, x0; targets: targets [[x, y], ...], tolerance, duration, velocity,
-x0, perturbation, perturb_at_s), ``[plant]`` and ``[model]`` (slider of the simulated
-plant and of the controller's model: mu_p, mu_g, m, a, b, g, optional c; plant also
-takes substeps; set them differently for a model mismatch), ``[mpc]`` (the fields of
-MPCSettings), ``[disturbance]`` (noise_std [x m, y m, theta deg, p_y m], delay_ticks,
+Sections (``section_keys`` lists the keys of each): ``[run]`` (scenario, mode),
+``[scenario]`` (the keys of ``scenarios.SCENARIO_KEYS`` for the scenario; e.g. line:
+perturbation and x0 [x m, y m, theta deg, p_y m], perturb_at_x, duration, velocity),
+``[plant]`` and ``[model]`` (slider of the simulated plant and of the controller's
+model: the same keys mu_p, mu_g, m, a, b, g, optional c; the plant also takes the
+simulator's substeps; set them differently for a model mismatch), ``[mpc]`` (the fields
+of MPCSettings), ``[disturbance]`` (noise_std [x m, y m, theta deg, p_y m], delay_ticks,
 pushes_rate_hz, push_max [x m, y m, theta deg, p_y m], seed; see disturbances.py) and
-``[miqp]`` (see miqp.MIQPSettings).
+``[miqp]`` (see miqp.MIQPSettings).  Angles are degrees here, radians in Python.
+
+``RunConfig.to_toml()`` (``--print-config``) writes every setting in force as a TOML
+file that ``load`` reads back to the same settings; ``resolved()`` is the JSON record
+(with the derived c and c_overridden).
 
 Every entry point (``load``, ``RunConfig.validate``) raises ValueError with one message
-naming the bad field and its value; the command turns it into exit code 2.
+naming the bad field and its value (an unknown key with the closest known one, see
+``user_input``); the command turns it into exit code 2.
 """
 from __future__ import annotations
 
+import json
+import math
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 from .disturbances import DisturbanceSettings
-from .params import MPCSettings, SliderParams, settings_from_dict
-from .scenarios import SCENARIO_KEYS, SCENARIOS, make_scenario
+from .params import SLIDER_KEYS, MPCSettings, SliderParams, settings_from_dict
+from .scenarios import SCENARIO_KEYS, SCENARIOS, key_hints, make_scenario
+from .user_input import check_choice, check_known, read_text_file
 
 if sys.version_info >= (3, 11):
     import tomllib
@@ -29,8 +38,19 @@ else:  # pragma: no cover
 
 SECTIONS = ("scenario", "plant", "model", "mpc", "disturbance", "miqp")
 MODES = ("fom", "miqp")
+RUN_KEYS = ("scenario", "mode")
+PLANT_ONLY_KEYS = ("substeps",)  # settings of the simulator, not of a slider
+# Keys that are printed for information (summary.json, --print-config json) but are not settings.
+DERIVED_HINTS = {"c_overridden": "printed for information: set c to override the computed value",
+                 "c_override": "it is called c in a configuration"}
 # What a scenario changes from the MPC defaults unless the user sets it (paper: |v_t| <= 0.3).
-_SCENARIO_MPC_DEFAULTS = {"targets": {"v_t_max": 0.3}}
+_SCENARIO_MPC_DEFAULTS = {"targets": {"v_t_max": 0.3}, "poses": {"v_t_max": 0.3}, "track": {"v_t_max": 0.3}}
+# Tracking a planned path (reference = "path") turns through every direction, so its position
+# weights are the same in x and y (the paper's y weight), and the heading weight is 3x the
+# paper's: with the paper's [10, 30] a residual contact offset p_y after a push drifted the
+# slider ~3 mm off a long turn; with these the drift stays below 0.1 mm (probed on the sweep's
+# random targets).
+PATH_TRACKING_WEIGHTS = {"Q": [30.0, 30.0, 3.0, 0.0], "Q_N": [600.0, 600.0, 60.0, 0.0]}
 
 
 @dataclass
@@ -62,6 +82,10 @@ class RunConfig:
 
     def mpc_settings(self) -> MPCSettings:
         d = dict(_SCENARIO_MPC_DEFAULTS.get(self.scenario_name, {}))
+        if self.scenario_name in ("targets", "poses") and self.scenario.get("reference", "path") == "path":
+            d.update(PATH_TRACKING_WEIGHTS)
+        if self.scenario_name == "track":  # a planned reference too, through every direction
+            d.update(PATH_TRACKING_WEIGHTS)
         d.update(self.mpc)
         return settings_from_dict(MPCSettings, d, "mpc")
 
@@ -69,13 +93,12 @@ class RunConfig:
         return DisturbanceSettings.from_dict(self.disturbance, "disturbance")
 
     def validate(self) -> "RunConfig":
-        if not isinstance(self.scenario_name, str) or self.scenario_name not in SCENARIOS:
-            raise ValueError(f"unknown scenario {self.scenario_name!r}; choose one of {list(SCENARIOS)}")
-        if not isinstance(self.mode, str) or self.mode not in MODES:
-            raise ValueError(f"unknown mode {self.mode!r}; choose one of {list(MODES)}")
+        check_choice("scenario", self.scenario_name, SCENARIOS)
+        check_choice("mode", self.mode, MODES)
         for sec in SECTIONS:
             if not isinstance(getattr(self, sec), dict):
                 raise ValueError(f"config: {sec} must be a section [{sec}], got {getattr(self, sec)!r}")
+        check_keys(self)
         sc, plant, model, mpc = self.make_scenario(), self.plant_params(), self.model_params(), self.mpc_settings()
         self.plant_substeps(), self.disturbance_settings()
         if self.mode == "miqp" or self.miqp:
@@ -95,8 +118,94 @@ class RunConfig:
                "plant": plant, "model": self.model_params().to_dict(), "mpc": self.mpc_settings().to_dict(),
                "disturbance": self.disturbance_settings().to_dict()}
         if self.mode == "miqp" or self.miqp:
-            out["miqp"] = dict(self.miqp)
+            from .miqp import MIQPSettings  # imported only when asked for
+
+            out["miqp"] = MIQPSettings.from_dict(self.miqp).to_dict()
         return out
+
+    def to_toml(self) -> str:
+        """``resolved()`` as a TOML file that ``--config`` reads back to the same settings."""
+        return resolved_to_toml(self.resolved())
+
+
+def section_keys(scenario_name: str = "line", with_miqp: bool = False) -> dict:
+    """The keys a user may set, per section (``[run]`` included)."""
+    keys = {"run": RUN_KEYS, "scenario": SCENARIO_KEYS.get(scenario_name, ()),
+            "plant": SLIDER_KEYS + PLANT_ONLY_KEYS, "model": SLIDER_KEYS,
+            "mpc": tuple(f.name for f in fields(MPCSettings)),
+            "disturbance": tuple(f.name for f in fields(DisturbanceSettings))}
+    if with_miqp:
+        from .miqp import MIQPSettings  # imported only when asked for
+
+        keys["miqp"] = tuple(f.name for f in fields(MIQPSettings))
+    return keys
+
+
+def check_keys(cfg: "RunConfig") -> None:
+    """Unknown keys of any section: one message with the closest known key, or the
+    section(s) where the key does belong (``model.substeps``: a key of [plant])."""
+    keys = section_keys(cfg.scenario_name, with_miqp=bool(cfg.miqp) or cfg.mode == "miqp")
+    other_scenarios = key_hints(cfg.scenario_name)
+    for sec in SECTIONS:
+        if sec not in keys:
+            continue
+        hints = {}
+        for k in set(getattr(cfg, sec)) - set(keys[sec]):
+            homes = [f"[{o}]" for o in keys if o != sec and k in keys[o]]
+            if sec in ("plant", "model") and k in DERIVED_HINTS:
+                hints[k] = DERIVED_HINTS[k]
+            elif homes:
+                hints[k] = f"a key of {' and '.join(homes)}" + (" only" if k in PLANT_ONLY_KEYS else "")
+            elif sec == "scenario" and k in other_scenarios:
+                hints[k] = other_scenarios[k]
+        context = f" for scenario {cfg.scenario_name!r}" if sec == "scenario" else ""
+        check_known(sec, getattr(cfg, sec), keys[sec], context=context, hints=hints)
+
+
+# ----------------------------------------------------------------------------
+# TOML output (--print-config): plain values, lists, inline tables
+# ----------------------------------------------------------------------------
+def _toml_key(k: str) -> str:
+    return k if k and all(ch.isalnum() or ch in "_-" for ch in k) else json.dumps(k)
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        return repr(v) if math.isfinite(v) else ("nan" if math.isnan(v) else ("inf" if v > 0 else "-inf"))
+    if isinstance(v, str):
+        return json.dumps(v)
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_toml_value(e) for e in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{_toml_key(str(k))} = {_toml_value(e)}" for k, e in v.items()) + "}"
+    if hasattr(v, "item"):  # numpy scalars
+        return _toml_value(v.item())
+    raise ValueError(f"cannot write {v!r} as TOML")
+
+
+def resolved_to_toml(resolved: dict) -> str:
+    """The resolved settings as TOML.  Derived values (the computed c, ``c_overridden``) and
+    unset optional ones become comments, so the file reads back to the same settings."""
+    lines = ["# pushslider_cg settings in force (python -m pushslider_cg.run --print-config);",
+             "# run them again with --config FILE.  Units: m, s, kg; angles in degrees."]
+    for sec, body in resolved.items():
+        lines += ["", f"[{sec}]"]
+        overridden = body.get("c_overridden")
+        for k, v in body.items():
+            if sec in ("plant", "model") and k == "c_overridden":
+                continue
+            if sec in ("plant", "model") and k == "c" and overridden is False:
+                lines.append(f"# c = {_toml_value(v)}  (computed from a and b, uniform pressure; set c to override)")
+                continue
+            if v is None:
+                lines.append(f"# {_toml_key(k)} = (not set: the default applies)")
+                continue
+            lines.append(f"{_toml_key(k)} = {_toml_value(v)}")
+    return "\n".join(lines) + "\n"
 
 
 def _check_consistent(sc, plant: SliderParams, model: SliderParams, mpc: MPCSettings) -> None:
@@ -104,7 +213,13 @@ def _check_consistent(sc, plant: SliderParams, model: SliderParams, mpc: MPCSett
     if mpc.p_y_max > 0.5 * model.b:
         raise ValueError(f"mpc.p_y_max ({mpc.p_y_max} m) lies beyond the face: it must be <= model.b / 2 "
                          f"= {0.5 * model.b} m")
-    if abs(sc.x0[3]) > 0.5 * plant.b:
+    if getattr(sc, "check_with", None) is not None:  # e.g. track: the speed, obstacles on the start
+        sc.check_with(plant, model, mpc)
+    elif getattr(sc, "obstacles", ()):  # targets, poses: the start clear of the obstacles (obstacles.py)
+        from .obstacles import check_start
+
+        check_start(sc.initial_state(), sc.obstacles, 0.0, plant.a, plant.b)
+    if sc.x0 is not None and abs(sc.x0[3]) > 0.5 * plant.b:
         raise ValueError(f"scenario.x0[3] (p_y = {sc.x0[3]} m) lies beyond the face: |p_y| must be <= "
                          f"plant.b / 2 = {0.5 * plant.b} m")
     if not mpc.v_n_min <= sc.velocity <= mpc.v_n_max:
@@ -131,18 +246,19 @@ def parse_value(text: str):
 
 def load(path: Path | None, overrides: list[str] = (), scenario: str | None = None,
          mode: str | None = None, solver: str | None = None) -> RunConfig:
+    """The validated configuration: the TOML file ``path`` (or none), then the ``--set``
+    overrides, then the command's --scenario / --mode / --solver.  ValueError with one
+    message naming the file, section, key or value on any mistake."""
     data: dict = {}
+    known_sections = ("run",) + SECTIONS
     if path is not None:
-        path = Path(path)
-        if not path.exists():
-            raise ValueError(f"config file {str(path)!r} not found")
+        text = read_text_file(path, "--config")
         try:
-            data = tomllib.loads(path.read_text())
+            data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
             raise ValueError(f"config file {str(path)!r}: {e}") from None
+    check_known("", data, known_sections, what="section", context=f" in {str(path)!r}" if path is not None else "")
     for sec in data:
-        if sec not in SECTIONS and sec != "run":
-            raise ValueError(f"config: unknown section [{sec}]; sections are {list(SECTIONS)}")
         if not isinstance(data[sec], dict):
             raise ValueError(f"config: {sec} must be a section [{sec}], got {data[sec]!r}")
     for item in overrides:
@@ -150,13 +266,13 @@ def load(path: Path | None, overrides: list[str] = (), scenario: str | None = No
         sec, dot, name = key.strip().partition(".")
         if not sep or not dot or not name:
             raise ValueError(f"--set expects SECTION.KEY=VALUE, got {item!r}")
-        if sec not in SECTIONS and sec != "run":
-            raise ValueError(f"--set {item!r}: unknown section {sec!r}; sections are {list(SECTIONS)}")
+        try:
+            check_known("", [sec], known_sections, what="section")
+        except ValueError as e:
+            raise ValueError(f"--set {item!r}: {e}") from None
         data.setdefault(sec, {})[name] = parse_value(value.strip())
     run = data.pop("run", {})
-    unknown = sorted(set(run) - {"scenario", "mode"})
-    if unknown:
-        raise ValueError(f"[run] unknown key(s) {unknown}; known: ['mode', 'scenario']")
+    check_known("run", run, RUN_KEYS)
     cfg = RunConfig(scenario_name=scenario or run.get("scenario", "line"), mode=mode or run.get("mode", "fom"),
                     **{s: dict(data.get(s, {})) for s in SECTIONS})
     if solver is not None:

@@ -13,9 +13,11 @@
   ``pushslider_cg/csrc/``) and copies of ``generated/pscg.h``, ``pscg_model.{h,c}``;
 * a ``Makefile`` (``make`` builds ``libpscg_fom.so`` and ``pscg_fom_harness``).
 
-The output folder belongs in the git-ignored build folder (OSQP's sources are
-third-party code): the default is ``build/controller/`` for the project's configuration and
-``build/controller-<hash>/`` for another one (``default_dir``).  ``build(out_dir)`` compiles
+The output folder belongs in a build folder, never in the sources (OSQP's sources are
+third-party code): the default is ``<build dir>/controller/`` for the project's configuration
+and ``<build dir>/controller-<hash>/`` for another one (``default_dir``), where the build dir
+is the model's per-user cache folder (``native.build_dir()``: $PUSHSLIDER_CG_BUILD or
+$XDG_CACHE_HOME/pushslider_cg, then the model hash).  ``build(out_dir)`` compiles
 it (gcc, no make needed); ``ensure()`` generates and compiles once per configuration.
 
 What is fixed at generation and what stays a run-time input of the C controller:
@@ -63,6 +65,10 @@ OSQP_RELAXED = STRICT + ["-Wno-empty-body", "-Wno-missing-field-initializers", "
                          "-Wno-unused-function", "-Wno-unused-parameter"]
 INCLUDES = ["-I.", "-Iosqp", "-Iosqp/inc/public", "-Iosqp/inc/private"]
 PTHREAD = ["-pthread"]  # the worker pool of pscg_fom.c (n_threads >= 2): compile and link
+# The library exports the model functions (pscg_hybrid, pscg_linearize, ...) beside pscg_fom_*:
+# CasADi's CASADI_SYMBOL_EXPORT is default visibility under this switch (else -fvisibility=hidden
+# hides them and `-lpscg_fom` leaves a user's pscg_hybrid undefined).
+EXPORT_MODEL = "-DGCC_HASCLASSVISIBILITY"
 # -O3: about 10 % off the tick against -O2, bit-identical results (no -ffast-math; ISO C
 # mode keeps -ffp-contract=off, so no FMA contraction either).
 OPT = ["-O3"]
@@ -73,10 +79,11 @@ class ControllerBuildError(RuntimeError):
 
 
 def default_dir(settings: MPCSettings | None = None, families: dict | None = None) -> Path:
-    """build/controller/ for the project's configuration (MPCSettings() and the paper's
+    """<build dir>/controller/ for the project's configuration (MPCSettings() and the paper's
     families); another generation-time configuration (OSQP settings, N, weights,
-    families) gets its own folder build/controller-<hash of the configuration>/, so
-    that variants do not overwrite each other."""
+    families) gets its own folder <build dir>/controller-<hash of the configuration>/, so
+    that variants do not overwrite each other.  The build dir is native.build_dir(): the
+    model's folder in the per-user cache ($PUSHSLIDER_CG_BUILD overrides its root)."""
     base = native.build_dir() / "controller"
     if settings is None and families is None:
         return base
@@ -114,7 +121,13 @@ def _units(t, settings: MPCSettings):
 
 
 def generation_key(settings: MPCSettings, families: dict) -> dict:
-    """Everything the generated C depends on (the run-time settings excluded)."""
+    """Everything the generated C depends on (the run-time settings excluded).
+
+    Besides the settings and the sources, the key holds a digest of what the generator
+    writes from the Python QP (``tables_sha256``): the cost matrix, the constraint
+    pattern, the gathers, the units, the first-step tables and the buffer layout, as
+    computed now.  A change in qp.py, fom.py or the families that alters any of them
+    makes the build stale, whichever file it is in."""
     src = hashlib.sha256()
     for name in HAND_WRITTEN:
         src.update((CSRC / name).read_bytes())
@@ -124,7 +137,36 @@ def generation_key(settings: MPCSettings, families: dict) -> dict:
         "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings), "osqp_version": osqp.__version__,
         "families": {k: schedule_label(v) for k, v in families.items()},
         "model_sha256": native.manifest()["model_sha256"], "sources_sha256": src.hexdigest(),
+        "tables_sha256": _tables_digest(settings, families),
     }
+
+
+def _tables_digest(settings: MPCSettings, families: dict) -> str:
+    """sha256 of the numbers the generated tables and workspaces are made from."""
+    ctrl = FOMController(SliderParams(), settings, families)  # the slider is a run-time input
+    d = hashlib.sha256()
+
+    def put(*arrays):
+        for a in arrays:
+            a = np.ascontiguousarray(a)
+            d.update(f"{a.dtype.str}{a.shape}".encode())
+            d.update(a.tobytes())
+
+    d.update(json.dumps(ctrl.data.offset, sort_keys=True).encode())
+    put(np.array([qp.FIRST_STEP_ROWS, qp.FIRST_STEP_TOL, TERMS]))
+    for name, t in ctrl.templates.items():
+        d.update(f"{name}:{schedule_label(t.schedule)}:{t.m}:{t.nz}".encode())
+        P = t.P.tocsc()
+        put(P.indptr, P.indices, P.data, t.A_indices, t.A_indptr)
+        tb = _Tables(t, ctrl.data, settings)
+        put(tb.a_c0, tb.a_c, tb.a_i, tb.a_s, tb.r, np.array([tb.set_off, tb.buf_n]))
+        for side in "lu":
+            put(*tb.bounds[side])
+        put(*qp.first_step_table(t).values())
+        units = _units(t, settings)
+        if units is not None:
+            put(units.col, np.array([units.cost]))
+    return d.hexdigest()
 
 
 # --------------------------------------------------------------------------- tables
@@ -442,7 +484,7 @@ vpath %.c . osqp osqp/src
 all: {LIBRARY} {HARNESS}
 
 obj/%.o: %.c pscg_fom_config.h | obj
-	$(CC) $(if $(filter $(notdir $(OSQP_SRC)),$(notdir $<)),$(OSQP_FLAGS),$(STRICT)) $(CFLAGS) {' '.join(PTHREAD)} -fPIC -fvisibility=hidden -DPSCG_FOM_SHARED $(INC) -c $< -o $@
+	$(CC) $(if $(filter $(notdir $(OSQP_SRC)),$(notdir $<)),$(OSQP_FLAGS),$(STRICT)) $(CFLAGS) {' '.join(PTHREAD)} -fPIC -fvisibility=hidden -DPSCG_FOM_SHARED {EXPORT_MODEL} $(INC) -c $< -o $@
 
 obj:
 	mkdir -p obj
@@ -464,7 +506,7 @@ clean:
 def generate(out_dir: Path | None = None, slider: SliderParams | None = None, settings: MPCSettings | None = None,
              families: dict | None = None) -> dict:
     """Write the controller's sources into out_dir (default default_dir(settings, families):
-    build/controller/ for the project's configuration); returns
+    <build dir>/controller/ for the project's configuration); returns
     the generation record (also written as controller.json)."""
     slider, settings = slider or SliderParams(), settings or MPCSettings()
     ctrl = FOMController(slider, settings, families)
@@ -560,7 +602,7 @@ def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = Tr
     objdir.mkdir(exist_ok=True)
     osqp_src = sorted((out / "osqp" / "src").glob("*.c")) + sorted((out / "osqp").glob("pscg_fom_f*_workspace.c"))
     own = [out / n for n in ("pscg_model.c", "pscg_fom.c", "pscg_fom_tables.c", "pscg_fom_bench.c")]
-    cflags = [*OPT, *PTHREAD, "-fPIC", "-fvisibility=hidden", "-DPSCG_FOM_SHARED"]
+    cflags = [*OPT, *PTHREAD, "-fPIC", "-fvisibility=hidden", "-DPSCG_FOM_SHARED", EXPORT_MODEL]
 
     def compile_one(src: Path):
         flags = OSQP_RELAXED if src in osqp_src else STRICT
@@ -614,8 +656,11 @@ def ensure(slider: SliderParams | None = None, settings: MPCSettings | None = No
     fam = dict(families or paper_families(settings.N))
     out = Path(out_dir or default_dir(settings, fam))
     if not is_current(out, settings, fam):
-        generate(out, slider, settings, fam)
-        build(out)
+        # one build per folder at a time: another process building it is waited for
+        with native.build_lock(out.parent, f".{out.name}.lock"):
+            if not is_current(out, settings, fam):
+                generate(out, slider, settings, fam)
+                build(out)
     return out
 
 

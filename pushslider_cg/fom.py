@@ -22,6 +22,17 @@ from .solvers.scaled import ScaledSolver
 
 @dataclass
 class ControlResult:
+    """What one ``FOMController.control`` tick decided (SI units).
+
+    u: the input to apply, shape (2,), [v_n, v_t] m/s (pusher velocity in the slider's body
+    frame: normal, tangential); family: the winning family's name, None on fallback;
+    costs / statuses / solve_times_s (s) / iterations: per family; fallback: why and what
+    when no family was usable ("previous plan", "v_n_min straight"), else None;
+    x_bar (4, N): the winning plan's predicted state perturbations for n = 1..N
+    ([x m, y m, theta rad, p_y m] from the nominal); u_bar (2, N): its input perturbations;
+    u_plan (2, N): its absolute inputs; failed: the families whose QP failed.
+    """
+
     u: np.ndarray  # applied input [v_n, v_t]
     family: str | None  # winning family, None on fallback
     costs: dict  # family -> cost (nan when it failed)
@@ -69,6 +80,27 @@ def family_solver(settings: MPCSettings, template: QPTemplate) -> QPSolver:
 
 
 class FOMController:
+    """The Family-of-Modes MPC of Hogan & Rodriguez (2016): one QP per mode schedule.
+
+    ``FOMController(slider=SliderParams(), settings=MPCSettings())``: slider is the
+    controller's model of the slider (a plant may differ: model mismatch), settings the
+    horizon, weights, bounds and QP backend.  ``families`` (name -> mode schedule, default
+    the paper's three: stick / slide up then stick / slide down then stick) and
+    ``solver_factory`` (a zero-argument callable returning a ``solvers.QPSolver``) are
+    for experiments; ``model`` a loaded ``native.NativeModel`` (default: the compiled
+    model library, built from the generated C on first use).
+
+    ``control(x0, Xs, Us) -> ControlResult`` is one tick: x0 the measured state, shape (4,),
+    [x m, y m, theta rad, p_y m] (world position and orientation of the slider, contact
+    point on the pushed face); Xs (4, N+1) and Us (2, N) the nominal trajectory from the
+    current time on (e.g. ``scenarios.straight_nominal``), Us rows [v_n, v_t] m/s.
+    Returns the input to hold over the next period h (``ControlResult.u``).  When every
+    family fails, it falls back (the previous plan's next input, else v_n = v_n_min
+    straight on) and says so in ``ControlResult.fallback``; ``fallbacks`` and
+    ``family_failures`` count them.  ValueError on a state or nominal of the wrong shape or
+    with non-finite values.  Not thread-safe; one instance per control loop.
+    """
+
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
                  families: dict | None = None, solver_factory=None,
                  model: native.NativeModel | None = None):

@@ -37,7 +37,7 @@ schedule's FOM QP.  With a cost level (the cutoff below) the box is intersected 
 the box of ``J <= level``, which is valid for every point that can beat it.
 
 Solving.  Bonmin's default B-Hyb reported success 8-13 % above the optimum in
-MODEL_NOTES (its absolute tolerances, e.g. cutoff_decr = 1e-5, against costs of
+early probes (its absolute tolerances, e.g. cutoff_decr = 1e-5, against costs of
 1e-4..1e-1); here the objective is scaled by a reference cost and variables and rows
 by their box and largest coefficient, and the default algorithm is B-BB, exact.  By
 default the FOM's paper families are solved first (milliseconds): their best cost J_F
@@ -97,6 +97,7 @@ def _int(name, v, lo=1):
 
 
 FORMULATIONS = ("offset", "paper")
+MIQP_SOLVERS = ("bnb", "bonmin")
 BLOCK_KEYWORDS = ("auto", "none")
 
 
@@ -117,8 +118,16 @@ class MIQPSettings:
        loop procrastinate ("stick now, slide over steps 1-4", re-planned every tick) and
        leave a 5 mm offset; single steps first avoid that.  A first block of length 1
        keeps the paper's families feasible points of the MIQP.
-    time_limit_s: Bonmin's time limit per solve (its own CPU clock); with no feasible
-       point by then the tick applies the FOM solution (counted in miqp_fallbacks).
+    solver: "bnb" (default): branch and bound over mode schedules with the project's QPs
+       (``bnb.py``): the proven optimum in milliseconds; "bonmin": the big-M MIQP through
+       Bonmin (the independent reference, seconds per tick).
+    node_limit: bnb: QP solves per tick at most; then the incumbent is applied and the tick
+       counts as limited (``miqp_limited``), with its certified optimality gap.
+    gap_rel: bnb: the relative optimality tolerance of "proven" (a node is pruned when its
+       certified bound is >= J_inc (1 - gap_rel)).
+    time_limit_s: the time limit per solve: bnb's wall clock (then as node_limit), Bonmin's
+       own CPU clock (with no feasible point by then the tick applies the FOM solution,
+       counted in miqp_fallbacks).
     algorithm: Bonmin's algorithm; B-BB (NLP-based branch and bound) is exact.
     fom_cutoff: pass the best paper-family FOM cost J_F (Clarabel) as Bonmin's cutoff
        J_F (1 + cutoff_rel) and tighten the variable box to J <= that level: every
@@ -134,6 +143,9 @@ class MIQPSettings:
 
     N: int | None = None
     blocks: object = "auto"
+    solver: str = "bnb"
+    node_limit: int = 100000
+    gap_rel: float = 1e-6
     time_limit_s: float = 10.0
     algorithm: str = "B-BB"
     fom_cutoff: bool = True
@@ -161,6 +173,13 @@ class MIQPSettings:
             if self.N is not None and sum(b) != self.N:
                 raise ValueError(f"blocks must sum to N = {self.N}, got {list(b)} (sum {sum(b)})")
             set_("blocks", b)
+        if self.solver not in MIQP_SOLVERS:
+            raise ValueError(f"solver must be one of {list(MIQP_SOLVERS)}, got {self.solver!r}")
+        set_("node_limit", _int("node_limit", self.node_limit))
+        g = check_finite("gap_rel", self.gap_rel)
+        if not 0 <= g < 1:
+            raise ValueError(f"gap_rel must be in [0, 1), got {self.gap_rel!r}")
+        set_("gap_rel", g)
         set_("time_limit_s", check_positive("time_limit_s", self.time_limit_s))
         if self.algorithm not in ALGORITHMS:
             raise ValueError(f"algorithm must be one of {list(ALGORITHMS)}, got {self.algorithm!r}")
@@ -715,18 +734,22 @@ class MIQPController:
     """MPC by the MIQP: the same interface as FOMController.
 
     ``settings`` is the MPCSettings in force, with N = the MIQP horizon (the run loop
-    builds nominals of that length).  Each tick: the internal FOM (paper families,
-    same N) is solved first (its cost is the cutoff and its solution the fallback),
-    then Bonmin.  ``fallbacks`` (= ``miqp_fallbacks``) counts ticks where Bonmin gave no
+    builds nominals of that length).  solver "bnb" (default): each tick is the branch and
+    bound of ``bnb.BnBSolver`` seeded with the FOM families (paper, same N) and the previous
+    optimum shifted; ``miqp_proven`` / ``miqp_limited`` count the ticks proven optimal and
+    those stopped by the node or time limit (the incumbent applied).  solver "bonmin": the
+    internal FOM is solved first (its cost is the cutoff and its solution the fallback),
+    then Bonmin.  ``fallbacks`` (= ``miqp_fallbacks``) counts ticks where the solver gave no
     feasible point and the FOM solution was applied.
     """
 
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
                  miqp: MIQPSettings | None = None, families: dict | None = None,
                  model: native.NativeModel | None = None):
-        require_bonmin()
         self.slider = slider or SliderParams()
         self.miqp = miqp or MIQPSettings()
+        if self.miqp.solver == "bonmin":
+            require_bonmin()
         base = settings or MPCSettings()
         N = self.miqp.N or base.N
         self.settings = base.with_(N=N)
@@ -734,8 +757,18 @@ class MIQPController:
         # covers the solver's tolerance (OSQP at eps 1e-5 is ~1e-6 relative after polishing).
         self.fom = FOMController(self.slider, self.settings, families=families or paper_families(N), model=model)
         self.data = self.fom.data  # one linearisation per tick, shared
-        self.problem = MIQPProblem(self.settings, self.data, self.miqp)
-        self._cut_families = [k for k, s in self.fom.families.items() if self.problem.representable(s)]
+        self.blocks = self.miqp.block_lengths(N)
+        self._problem = MIQPProblem(self.settings, self.data, self.miqp) if self.miqp.solver == "bonmin" else None
+        self._cut_families = [k for k, s in self.fom.families.items() if self.representable(s)]
+        self.bnb = None
+        if self.miqp.solver == "bnb":
+            from .bnb import BnBSolver
+
+            self.bnb = BnBSolver(self.settings, self.data, self.blocks, time_limit_s=self.miqp.time_limit_s,
+                                 node_limit=self.miqp.node_limit, gap_rel=self.miqp.gap_rel)
+        self.miqp_proven = 0  # bnb: ticks proven optimal (to gap_rel)
+        self.miqp_limited = 0  # bnb: ticks stopped by the node / time limit (incumbent applied)
+        self.last_bnb = None
         self._polish: dict = {}  # schedule -> (QPTemplate, solver, set up?)
         self.miqp_fallbacks = 0
         self.cutoff_confirmations = 0  # ticks where nothing beat the FOM cutoff (FOM schedule optimal)
@@ -746,6 +779,19 @@ class MIQPController:
     @property
     def fallbacks(self) -> int:
         return self.miqp_fallbacks
+
+    @property
+    def problem(self) -> MIQPProblem:
+        """The big-M MIQP through Bonmin (built on first use with solver "bnb")."""
+        if self._problem is None:
+            self._problem = MIQPProblem(self.settings, self.data, self.miqp)
+        return self._problem
+
+    def representable(self, schedule) -> bool:
+        """Is the schedule constant over the blocks (a point of the blocked MIQP)?"""
+        from .bnb import representable
+
+        return representable(parse_schedule(schedule, self.settings.N), self.blocks)
 
     # ------------------------------------------------------------------
     def _check(self, x0, Xs, Us):
@@ -758,7 +804,8 @@ class MIQPController:
         """Fill this tick's numbers (linearisation, FOM QPs and the MIQP) without solving."""
         x0, Xs, Us = self._check(x0, Xs, Us)
         self.fom.prepare(x0, Xs, Us)
-        self.problem.update()
+        if self._problem is not None:
+            self._problem.update()
 
     def _ref_cost(self) -> float:
         xb = self.data.block("xbar0")
@@ -815,6 +862,7 @@ class MIQPController:
         """The MIQP with its binaries fixed to ``schedule`` (must be constant over the
         blocks): equals that schedule's FOM QP."""
         self.prepare(x0, Xs, Us)
+        self.problem.update()
         return self.problem.solve(scale=1.0 / max(self._ref_cost(), 1e-14), fixed=schedule, accurate=True)
 
     def polish(self, schedule) -> tuple:
@@ -839,6 +887,8 @@ class MIQPController:
         N = self.settings.N
         x0, Xs, Us = self._check(x0, Xs, Us)
         self.ticks += 1
+        if self.bnb is not None:
+            return self._control_bnb(x0, Xs, Us)
         fom_res = self.fom.control(x0, Xs, Us)  # fills self.data
         sol = self.solve_miqp(fom_res)
         self.last = sol
@@ -865,5 +915,35 @@ class MIQPController:
         x_bar, u_bar = unpack(z, N)
         u_plan = np.clip(Us + u_bar, self.settings.u_lower[:, None], self.settings.u_upper[:, None])
         return ControlResult(u=u_plan[:, 0].copy(), family=schedule_label(sol.schedule), costs=costs,
+                             statuses=statuses, solve_times_s=times, iterations=iters,
+                             x_bar=x_bar, u_bar=u_bar, u_plan=u_plan)
+
+    def _control_bnb(self, x0, Xs, Us) -> ControlResult:
+        """One tick by branch and bound (``bnb.py``); the FOM only when it finds no point."""
+        N = self.settings.N
+        self.fom.prepare(x0, Xs, Us)
+        res = self.bnb.solve(self.fom.families)
+        self.last_bnb = res
+        if res.status == "optimal":
+            self.miqp_proven += 1
+            status = "optimal"
+        elif res.status == "limit":
+            self.miqp_limited += 1
+            status = f"limit (gap {res.gap:.2e}, {res.nodes} QPs, {res.solve_time_s * 1e3:.1f} ms)"
+        else:
+            status = res.status
+        self.last = MIQPSolution(res.ok, status, res.cost, res.z, res.schedule, res.solve_time_s)
+        costs = {"miqp": res.cost, **{f"fom:{k}": v for k, v in res.seed_costs.items() if k in self.fom.families}}
+        statuses, times, iters = {"miqp": status}, {"miqp": res.solve_time_s}, {"miqp": res.nodes}
+        if not res.ok:
+            self.miqp_fallbacks += 1
+            fr = self.fom.control(x0, Xs, Us)
+            why = f"FOM {fr.family or fr.fallback} (MIQP: {status}, no feasible point)"
+            return ControlResult(u=fr.u, family=f"fom:{fr.family}" if fr.family else None, costs=costs,
+                                 statuses=statuses, solve_times_s=times, iterations=iters, fallback=why,
+                                 x_bar=fr.x_bar, u_bar=fr.u_bar, u_plan=fr.u_plan, failed=["miqp"])
+        x_bar, u_bar = unpack(res.z, N)
+        u_plan = np.clip(Us + u_bar, self.settings.u_lower[:, None], self.settings.u_upper[:, None])
+        return ControlResult(u=u_plan[:, 0].copy(), family=schedule_label(res.schedule), costs=costs,
                              statuses=statuses, solve_times_s=times, iterations=iters,
                              x_bar=x_bar, u_bar=u_bar, u_plan=u_plan)

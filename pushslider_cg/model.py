@@ -2,7 +2,7 @@
 
 Everything else in the package derives from this module: the generated C
 (``codegen.py``), the plant simulator (through the compiled functions) and the
-QP data of the controllers.  Conventions (see ``../shared/MODEL_NOTES.md``):
+QP data of the controllers.  Conventions (derivation and the paper's typos: docs/model.md):
 
 * state ``x = [x, y, theta, p_y]``: slider centre and orientation in the world
   frame, and the contact point's tangential coordinate on the pushed face;

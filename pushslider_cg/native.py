@@ -1,14 +1,25 @@
 """Loading the compiled model functions (and compiling them once when needed).
 
-The runtime imports only this module, never the generator: ``generated/`` holds
-committed C sources, and this module compiles them into a shared library in the
-build folder (git-ignored) when the library is missing or out of date, then
-loads each function with ``casadi.external``.  Calls go through
-``casadi.FunctionBuffer`` on preallocated numpy arrays (about 0.1 us of overhead
-instead of ~25 us for a call with numpy arguments).
+The runtime imports only this module, never the generator.  The C sources come from
+the committed top-level ``generated/`` folder: a wheel or a non-editable install carries
+a copy as package data (``pushslider_cg/_generated/``, copied there at build time by
+``setup.py``), a source checkout (editable install) uses ``generated/`` itself.  They are
+compiled on first use into a per-user cache folder keyed by the model hash,
+
+    $XDG_CACHE_HOME/pushslider_cg/<model sha256[:16]>/libpscg_model.so   (~/.cache/... by default)
+
+and each function is loaded with ``casadi.external``.  Environment variables override the
+folders: ``PUSHSLIDER_CG_GENERATED`` (the sources), ``PUSHSLIDER_CG_BUILD`` (the cache root;
+the per-model folder is created below it).  Builds are safe when several processes start
+at once: a file lock serialises them and the library is compiled to a temporary name and
+renamed into place, so every process loads a complete library.  Calls go through
+``casadi.FunctionBuffer`` on preallocated numpy arrays (about 0.1 us of overhead instead of
+~25 us for a call with numpy arguments).
 """
 from __future__ import annotations
 
+import contextlib
+import hashlib
 import json
 import os
 import shutil
@@ -21,7 +32,12 @@ import casadi as ca
 import numpy as np
 
 LIB_NAME = "pscg_model"
-_REPO = Path(__file__).resolve().parent.parent
+ENV_GENERATED = "PUSHSLIDER_CG_GENERATED"
+ENV_BUILD = "PUSHSLIDER_CG_BUILD"
+_PACKAGE = Path(__file__).resolve().parent
+PACKAGED_GENERATED = _PACKAGE / "_generated"  # wheel / non-editable install (setup.py copies generated/ here)
+CHECKOUT_GENERATED = _PACKAGE.parent / "generated"  # a source checkout (editable install)
+CFLAGS = ["-O2", "-fPIC", "-shared", "-std=c99", "-Wall", "-Wextra", "-Werror"]
 
 
 class NativeBuildError(RuntimeError):
@@ -29,20 +45,52 @@ class NativeBuildError(RuntimeError):
 
 
 def generated_dir() -> Path:
-    return Path(os.environ.get("PUSHSLIDER_CG_GENERATED", _REPO / "generated"))
+    """The folder of the generated C sources: $PUSHSLIDER_CG_GENERATED, else the installed
+    package data, else the checkout's generated/."""
+    env = os.environ.get(ENV_GENERATED)
+    if env:
+        return Path(env).expanduser().absolute()
+    for d in (PACKAGED_GENERATED, CHECKOUT_GENERATED):
+        if (d / "manifest.json").is_file():
+            return d
+    # missing (manifest() says so): name the folder this layout should have
+    return CHECKOUT_GENERATED if (_PACKAGE.parent / "build_codegen.py").is_file() else PACKAGED_GENERATED
 
 
-def build_dir() -> Path:
-    return Path(os.environ.get("PUSHSLIDER_CG_BUILD", _REPO / "build"))
+def cache_root() -> Path:
+    """$PUSHSLIDER_CG_BUILD, else $XDG_CACHE_HOME/pushslider_cg (~/.cache/pushslider_cg)."""
+    env = os.environ.get(ENV_BUILD)
+    if env:
+        return Path(env).expanduser().absolute()
+    xdg = os.environ.get("XDG_CACHE_HOME")
+    if xdg and Path(xdg).is_absolute():  # the XDG spec: relative values are ignored
+        return Path(xdg) / "pushslider_cg"
+    try:
+        return Path.home() / ".cache" / "pushslider_cg"
+    except RuntimeError:  # no home directory (some service accounts)
+        return Path(tempfile.gettempdir()) / f"pushslider_cg-{os.getuid() if hasattr(os, 'getuid') else 'user'}"
+
+
+def model_hash(gen_dir: Path | None = None) -> str:
+    return manifest(gen_dir)["model_sha256"]
+
+
+def build_dir(gen_dir: Path | None = None) -> Path:
+    """The build folder of this model: <cache root>/<model sha256[:16]>/ (the C controller
+    builds go below it too, see controller_codegen.default_dir)."""
+    return cache_root() / model_hash(gen_dir)[:16]
 
 
 def manifest(gen_dir: Path | None = None) -> dict:
     path = (gen_dir or generated_dir()) / "manifest.json"
-    if not path.exists():
+    if not path.is_file():
         raise NativeBuildError(
-            f"{path} not found: the generated model sources are missing "
-            "(run `python build_codegen.py` in the repository, or set PUSHSLIDER_CG_GENERATED)")
-    return json.loads(path.read_text())
+            f"{path} not found: the generated model sources are missing (in a checkout run "
+            f"`python build_codegen.py`; or set {ENV_GENERATED} to a folder holding them)")
+    try:
+        return json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise NativeBuildError(f"{path}: cannot be read ({e})") from None
 
 
 def library_path(bdir: Path | None = None) -> Path:
@@ -51,6 +99,14 @@ def library_path(bdir: Path | None = None) -> Path:
 
 def _stamp_path(lib: Path) -> Path:
     return lib.with_suffix(".sha256")
+
+
+def _expected_stamp(gen_dir: Path) -> str:
+    """What the stamp of a current library says: the model hash and the sha256 of the exact
+    source bytes and flags it was compiled from (a hand-edited source rebuilds too)."""
+    src = hashlib.sha256((gen_dir / f"{LIB_NAME}.c").read_bytes())
+    src.update(" ".join(CFLAGS).encode())
+    return f"{model_hash(gen_dir)} {src.hexdigest()}"
 
 
 def find_compiler() -> str:
@@ -63,41 +119,94 @@ def find_compiler() -> str:
     return cc
 
 
-def compile_library(gen_dir: Path | None = None, bdir: Path | None = None) -> Path:
-    """Compile generated/pscg_model.c into build/libpscg_model.so (atomic replace)."""
-    gen_dir, lib = gen_dir or generated_dir(), library_path(bdir)
+def _make_folder(folder: Path) -> None:
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise NativeBuildError(f"cannot create the build folder {folder} ({e.strerror}): set {ENV_BUILD} to a "
+                               "writable folder") from None
+
+
+@contextlib.contextmanager
+def build_lock(folder: Path, name: str = ".lock"):
+    """Hold an exclusive lock on folder/name (created with the folder) while building in it.
+
+    Another process building the same folder waits here, then finds the work done.  On a
+    system without fcntl (Windows) there is no lock: the atomic renames alone keep every
+    library complete, only the work may be done twice."""
+    _make_folder(folder)
+    try:
+        fd = os.open(folder / name, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as e:
+        raise NativeBuildError(f"cannot write into the build folder {folder} ({e.strerror}): set {ENV_BUILD} to "
+                               "a writable folder") from None
+    try:
+        try:
+            import fcntl
+        except ImportError:  # pragma: no cover - not POSIX
+            fcntl = None
+        if fcntl is not None:
+            fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # releases the lock
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, path)
+
+
+def _compile(gen_dir: Path, lib: Path) -> Path:
     src = gen_dir / f"{LIB_NAME}.c"
-    if not src.exists():
-        raise NativeBuildError(f"{src} not found: run `python build_codegen.py`")
-    lib.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=lib.parent, suffix=".so.tmp")
+    if not src.is_file():
+        raise NativeBuildError(f"{src} not found: in a checkout run `python build_codegen.py`")
+    stamp = _expected_stamp(gen_dir)
+    _make_folder(lib.parent)
+    fd, tmp = tempfile.mkstemp(dir=lib.parent, prefix=f".{lib.name}.", suffix=".tmp")
     os.close(fd)
-    cmd = [find_compiler(), "-O2", "-fPIC", "-shared", "-std=c99", "-Wall", "-Wextra", "-Werror",
-           str(src), "-o", tmp, "-lm"]
+    cmd = [find_compiler(), *CFLAGS, str(src), "-o", tmp, "-lm"]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if proc.returncode != 0:
         os.unlink(tmp)
         raise NativeBuildError(f"compiling {src} failed ({' '.join(cmd)}):\n{proc.stderr}")
-    os.replace(tmp, lib)
-    _stamp_path(lib).write_text(manifest(gen_dir)["model_sha256"] + "\n")
+    os.chmod(tmp, 0o755)
+    os.replace(tmp, lib)  # atomic: a reader sees the old or the new library, never half of one
+    _atomic_write(_stamp_path(lib), stamp + "\n")  # after the library: a current stamp implies a complete library
     return lib
 
 
+def compile_library(gen_dir: Path | None = None, bdir: Path | None = None) -> Path:
+    """Compile <generated>/pscg_model.c into <build dir>/libpscg_model.so (always; under the
+    folder's lock, atomic replace)."""
+    gen_dir = gen_dir or generated_dir()
+    lib = library_path(bdir or build_dir(gen_dir))
+    with build_lock(lib.parent):
+        return _compile(gen_dir, lib)
+
+
 def library_is_current(gen_dir: Path | None = None, bdir: Path | None = None) -> bool:
-    gen_dir, lib = gen_dir or generated_dir(), library_path(bdir)
+    gen_dir = gen_dir or generated_dir()
+    lib = library_path(bdir or build_dir(gen_dir))
     stamp = _stamp_path(lib)
-    if not lib.exists() or not stamp.exists():
+    if not lib.is_file() or not stamp.is_file():
         return False
-    if stamp.read_text().strip() != manifest(gen_dir)["model_sha256"]:
-        return False
-    return lib.stat().st_mtime >= (gen_dir / f"{LIB_NAME}.c").stat().st_mtime
+    return stamp.read_text().strip() == _expected_stamp(gen_dir)
 
 
-def ensure_library() -> Path:
-    """Path of a library built from the current generated sources (compiling if needed)."""
-    if not library_is_current():
-        compile_library()
-    return library_path()
+def ensure_library(gen_dir: Path | None = None, bdir: Path | None = None) -> Path:
+    """Path of a library built from the current generated sources (compiling if needed;
+    another process building it at the same time is waited for, not raced)."""
+    gen_dir = gen_dir or generated_dir()
+    lib = library_path(bdir or build_dir(gen_dir))
+    if library_is_current(gen_dir, lib.parent):
+        return lib
+    with build_lock(lib.parent):
+        if not library_is_current(gen_dir, lib.parent):  # another process may have built it meanwhile
+            _compile(gen_dir, lib)
+    return lib
 
 
 class Buffered:

@@ -12,7 +12,9 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "check_vector", "mean_radius_rectangle", "check_positive", "check_finite"]
+from .user_input import check_known, did_you_mean
+
+__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "mean_radius_rectangle", "check_positive", "check_finite"]
 
 
 def check_finite(name: str, value) -> float:
@@ -52,10 +54,7 @@ def settings_from_dict(cls, d: dict | None, where: str):
     """Build the settings dataclass ``cls`` from a config section; unknown keys and invalid
     values give a ValueError naming the section and the field."""
     d = dict(d or {})
-    known = {f.name for f in fields(cls)}
-    unknown = sorted(set(d) - known)
-    if unknown:
-        raise ValueError(f"[{where}] unknown key(s) {unknown}; known: {sorted(known)}")
+    check_known(where, d, [f.name for f in fields(cls)])
     try:
         return cls(**d)
     except ValueError as e:
@@ -82,15 +81,30 @@ def mean_radius_rectangle(a: float, b: float) -> float:
     return quadrant / (A * B)
 
 
-@dataclass(frozen=True)
-class SliderParams:
-    """Slider and friction parameters.  Defaults: Table 1 of Hogan & Rodriguez (2016).
+SLIDER_KEYS = ("mu_p", "mu_g", "m", "a", "b", "g", "c")  # the [plant] / [model] keys
 
-    mu_p: pusher-slider friction, mu_g: slider-table friction, m: mass [kg],
-    a: length along the pushing direction [m] (the pushed face is at p_x = -a/2),
-    b: width of the pushed face [m], g: gravity [m/s^2],
-    c_override: use this c [m] instead of the one computed from the footprint
-    (e.g. a non-uniform pressure distribution).
+
+@dataclass(frozen=True, init=False)
+class SliderParams:
+    """Slider and friction parameters (SI units).  Defaults: Table 1 of Hogan & Rodriguez (2016).
+
+    ``SliderParams(mu_p=0.3, mu_g=0.35, m=1.05, a=0.09, b=0.09, g=9.81, c=None)``, the
+    keys of the ``[plant]`` / ``[model]`` TOML sections:
+
+    * mu_p: pusher-slider friction coefficient [-];
+    * mu_g: slider-table friction coefficient [-];
+    * m: mass [kg];
+    * a: length along the pushing direction [m] (the pushed face is at p_x = -a/2);
+    * b: width of the pushed face [m] (the contact must keep |p_y| <= b/2);
+    * g: gravity [m/s^2];
+    * c: the limit-surface length c = m_max / f_max [m]; None (default) computes it from
+      the a x b footprint under uniform pressure (``mean_radius_rectangle``); a number
+      overrides it (e.g. a non-uniform pressure distribution).
+
+    ``c_override=`` is the former name of ``c=`` and still accepted; the attribute
+    ``c_override`` is the override (None when c is computed), the property ``c`` the value
+    in force.  Every value is checked: ValueError naming the field on a non-positive,
+    non-finite or non-numeric one.  Frozen (hashable): change with ``with_(mu_p=0.2)``.
     """
 
     mu_p: float = 0.3
@@ -100,6 +114,15 @@ class SliderParams:
     b: float = 0.09
     g: float = 9.81
     c_override: float | None = field(default=None)
+
+    def __init__(self, mu_p: float = 0.3, mu_g: float = 0.35, m: float = 1.05, a: float = 0.09,
+                 b: float = 0.09, g: float = 9.81, c: float | None = None, *, c_override: float | None = None):
+        if c is not None and c_override is not None:
+            raise ValueError(f"give c or c_override (its former name), not both: c = {c!r}, c_override = {c_override!r}")
+        for k, v in (("mu_p", mu_p), ("mu_g", mu_g), ("m", m), ("a", a), ("b", b), ("g", g),
+                     ("c_override", c if c is not None else c_override)):
+            object.__setattr__(self, k, v)
+        self.__post_init__()
 
     def __post_init__(self):
         for f in fields(self):
@@ -112,50 +135,51 @@ class SliderParams:
     # Derived quantities -------------------------------------------------------
     @property
     def f_max(self) -> float:
-        """Maximum friction force of the table on the slider [N]."""
+        """Maximum friction force of the table on the slider, mu_g m g [N]."""
         return self.mu_g * self.m * self.g
 
     @property
     def m_max(self) -> float:
-        """Maximum friction moment [N m]; consistent with c when c is overridden."""
+        """Maximum friction moment f_max c [N m]; consistent with c when c is overridden."""
         return self.f_max * self.c
 
     @property
     def c(self) -> float:
-        """Limit-surface length c = m_max / f_max [m]."""
+        """Limit-surface length c = m_max / f_max [m]: the override, or computed from a, b."""
         if self.c_override is not None:
             return self.c_override
         return mean_radius_rectangle(self.a, self.b)
 
     @property
     def p_x(self) -> float:
-        """Normal coordinate of the pushed face in the body frame [m]."""
+        """Normal coordinate of the pushed face in the body frame, -a/2 [m]."""
         return -0.5 * self.a
 
     def vector(self) -> np.ndarray:
-        """The slider input of the generated functions: [c, mu_p, a]."""
+        """The slider input of the generated functions: [c m, mu_p, a m], shape (3,)."""
         return np.array([self.c, self.mu_p, self.a], dtype=float)
 
     def with_(self, **changes) -> "SliderParams":
+        """A copy with some fields changed (``c=`` sets the override)."""
         if "c" in changes:
             changes["c_override"] = changes.pop("c")
         return replace(self, **changes)
 
     @classmethod
     def from_dict(cls, d: dict, where: str = "slider") -> "SliderParams":
-        known = {"mu_p", "mu_g", "m", "a", "b", "g", "c"}
-        unknown = sorted(set(d) - known)
-        if unknown:
-            raise ValueError(f"{where}: unknown key(s) {unknown}; known keys are {sorted(known)}")
-        kw = dict(d)
-        if "c" in kw:
-            kw["c_override"] = kw.pop("c")
+        """From a ``[plant]`` / ``[model]`` section (keys SLIDER_KEYS); ValueError naming
+        ``where.key`` on a bad or unknown key."""
+        check_known(where, d, SLIDER_KEYS, hints={
+            "c_overridden": "printed for information: set c to override the computed value",
+            "c_override": "it is called c in a configuration"})
         try:
-            return cls(**kw)
+            return cls(**d)
         except ValueError as e:
             raise ValueError(f"{where}.{e}") from None
 
     def to_dict(self) -> dict:
+        """Every value in force (c computed or overridden) and ``c_overridden`` (bool):
+        a record for summary.json; ``from_dict`` accepts the keys of SLIDER_KEYS."""
         d = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "c_override"}
         d["c"] = self.c
         d["c_overridden"] = self.c_override is not None
@@ -183,13 +207,24 @@ def _diag(name: str, values, n: int) -> tuple[float, ...]:
 
 @dataclass(frozen=True)
 class MPCSettings:
-    """Settings of the Family-of-Modes MPC.  Defaults: the paper's Results section plus
-    what the authors' code added (v_n >= v_n_min, |p_y| <= p_y_max, epsilon).
+    """Settings of the Family-of-Modes MPC (the ``[mpc]`` TOML section, same keys; SI units).
 
-    Q, Q_N, R are the diagonals of the weights of the cost
-    J = x_N' Q_N x_N + sum_{n=0}^{N-1} (x_{n+1}' Q x_{n+1} + u_n' R u_n) on perturbations.
-    Bounds apply to the total input u = u* + u_bar: v_n_min <= v_n <= v_n_max,
-    |v_t| <= v_t_max, and to the predicted contact |p_y| <= p_y_max.
+    Defaults: the paper's Results section plus what the authors' code added
+    (v_n >= v_n_min, |p_y| <= p_y_max, epsilon).
+
+    * N: horizon [steps]; h: control period [s];
+    * Q, Q_N (4 each), R (2): the diagonals of the weights of the cost
+      J = x_N' Q_N x_N + sum_{n=0}^{N-1} (x_{n+1}' Q x_{n+1} + u_n' R u_n) on the
+      perturbations x = [x m, y m, theta rad, p_y m], u = [v_n m/s, v_t m/s] from the nominal;
+    * v_n_min <= v_n <= v_n_max, |v_t| <= v_t_max [m/s]: bounds on the total input
+      u = u* + u_bar (pusher velocity in the slider's body frame, normal and tangential);
+    * p_y_max [m]: bound on the predicted contact |p_y| (at most b/2);
+    * epsilon [m/s]: margin of the strict sliding inequalities of the motion cone;
+    * solver: "osqp" or "clarabel"; osqp_eps: OSQP eps_abs = eps_rel; osqp_polish: OSQP's
+      solution polishing; osqp_scaling: "units" (the QP in characteristic units, OSQP's
+      own scaling off) or "ruiz" (OSQP's Ruiz equilibration).
+
+    Frozen; ``with_(N=20)`` gives a changed copy.  ValueError naming the field on bad input.
     """
 
     N: int = 35
@@ -231,9 +266,11 @@ class MPCSettings:
         if not isinstance(self.osqp_polish, (bool, np.bool_)):
             raise ValueError(f"osqp_polish must be true or false, got {self.osqp_polish!r}")
         if self.osqp_scaling not in OSQP_SCALINGS:
-            raise ValueError(f"osqp_scaling must be one of {list(OSQP_SCALINGS)}, got {self.osqp_scaling!r}")
+            raise ValueError(f"osqp_scaling must be one of {list(OSQP_SCALINGS)}, got {self.osqp_scaling!r}"
+                             + did_you_mean(self.osqp_scaling, OSQP_SCALINGS))
         if self.solver not in SOLVERS:
-            raise ValueError(f"solver must be one of {list(SOLVERS)}, got {self.solver!r}")
+            raise ValueError(f"solver must be one of {list(SOLVERS)}, got {self.solver!r}"
+                             + did_you_mean(self.solver, SOLVERS))
 
     def with_(self, **changes) -> "MPCSettings":
         return replace(self, **changes)

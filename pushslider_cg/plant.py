@@ -20,7 +20,16 @@ _DEFAULT = SliderParams()
 
 
 class Plant:
-    """Hybrid plant with fixed slider parameters; evaluations reuse one buffer."""
+    """The simulated slider: the hybrid quasi-static dynamics with fixed parameters.
+
+    ``Plant(params=SliderParams())``.  State x, shape (4,): [x m, y m, theta rad, p_y m];
+    input u, shape (2,): [v_n, v_t] m/s, the pusher velocity in the slider's body frame
+    (normal to the pushed face, along it).  ``step(x, u, h, substeps=10) -> StepResult``
+    integrates over h seconds with u held (``StepResult.x`` the new state, ``.mode`` the
+    contact mode it spent most time in, ``.left_face`` / ``.diverged`` when it stopped
+    early); ``xdot(x, u) -> (x_dot (4,), mode)``.  Evaluations reuse one buffer: one
+    instance per thread.
+    """
 
     def __init__(self, params: SliderParams | None = None):
         self.params = params or _DEFAULT
@@ -63,6 +72,9 @@ class Plant:
 
 @dataclass
 class StepResult:
+    """One ``Plant.step``: x the state at the end (4,), modes the count of each contact mode
+    over the RK4 sub-steps, left_face / diverged when the step stopped early."""
+
     x: np.ndarray
     modes: Counter = field(default_factory=Counter)
     left_face: bool = False

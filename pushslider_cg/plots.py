@@ -13,7 +13,7 @@ import pathlib
 import numpy as np
 
 from .params import SliderParams
-from .simulate import RunLog
+from .simulate import FINAL_THETA_DEG, FINAL_Y_M, SETTLE_THETA_DEG as _SETTLE_THETA_DEG, SETTLE_Y_M, RunLog
 
 __all__ = ["make_plots"]
 
@@ -21,7 +21,8 @@ DPI = 110
 SNAPSHOT_EVERY_S = 0.5  # nominal spacing of the drawn slider outlines
 MAX_SNAPSHOTS = 18  # long runs get a wider spacing so outlines stay readable
 PLANT_MODES = ("stick", "slide_up", "slide_down", "separate")
-SETTLE_Y_MM, SETTLE_THETA_DEG = 2.0, 2.0  # the settle band of ``simulate.summarize``
+SETTLE_Y_MM, SETTLE_THETA_DEG = SETTLE_Y_M * 1e3, _SETTLE_THETA_DEG  # the settle band of ``simulate.summarize``
+SUCCESS_Y_MM, SUCCESS_THETA_DEG = FINAL_Y_M * 1e3, FINAL_THETA_DEG  # its success band for the final error
 PUSHER_COLOR = "tab:red"
 EVENT_COLOR = "tab:purple"
 
@@ -133,7 +134,7 @@ def _events(summary: dict) -> list[tuple[float, str]]:
     if summary.get("scenario") == "line":
         tp = summary.get("perturbed_at_s")
         return [] if tp is None else [(float(tp), "perturbation")]
-    return [(float(t), f"target {i + 1}") for i, t in enumerate(summary.get("targets_reached_at_s") or [])]
+    return [(float(t), f"goal {i + 1}") for i, t in enumerate(_goal_reached_times(summary))]
 
 
 def _mark_events(ax, events, t_end: float, label_axis=False):
@@ -185,8 +186,16 @@ def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
 
     if summary.get("scenario") == "line":
         handles = _draw_line_reference(ax, run)
+    elif summary.get("scenario") == "track":  # the reference and its feasible plan (track_plots.py)
+        from .track_plots import draw_reference
+
+        handles = draw_reference(ax, scenario)
     else:
         handles = _draw_targets(ax, summary, scenario)
+    if getattr(scenario, "obstacles", ()):  # to scale, with the margin (track_plots.py)
+        from .track_plots import draw_obstacles
+
+        handles += draw_obstacles(ax, scenario, summary, slider)
     handles += _draw_centre_path(ax, run, scenario, k_pert)
     _draw_snapshots(ax, run, slider, cmap, norm)
     handles += [
@@ -196,6 +205,8 @@ def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
     ]
     if k_pert is not None:
         handles += _draw_perturbation(ax, run, scenario, slider, k_pert)
+    if summary.get("goals"):
+        _draw_last_goal_inset(ax, run, summary, scenario)
 
     ax.set_aspect("equal", adjustable="datalim")
     ax.set_xlabel("x [m]")
@@ -277,24 +288,86 @@ def _draw_perturbation(ax, run: _Run, scenario, slider: SliderParams, k: int):
 
 
 def _draw_targets(ax, summary, scenario):
+    """Goals (targets or poses) with their tolerance circles, and the planned nominals."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import Circle
 
-    targets = summary.get("targets") or [list(t) for t in getattr(scenario, "targets", ())]
-    tol = float(getattr(scenario, "tolerance", 0.01))
-    n_reached = int(summary.get("targets_reached", 0))
-    for i, (tx, ty) in enumerate(targets):
-        color = "tab:green" if i < n_reached else "tab:orange"
+    goals = summary.get("goals") or [{"goal": list(t), "reached": False} for t in getattr(scenario, "targets", ())]
+    tol = float(summary.get("tolerance_m", getattr(scenario, "tolerance", 0.01)))
+    handles = _draw_plans(ax, scenario)
+    arrow = 0.03  # m: length of a goal heading arrow
+    for i, g in enumerate(goals):
+        tx, ty = g["goal"][:2]
+        color = "tab:green" if g.get("reached") else "tab:orange"
         ax.add_patch(Circle((tx, ty), tol, fc=color, ec=color, alpha=0.3, lw=0, zorder=1))
         ax.add_patch(Circle((tx, ty), tol, fc="none", ec=color, lw=1.2, zorder=3))
         ax.plot(tx, ty, marker="x", color=color, ms=7, mew=2, zorder=3)
+        if len(g["goal"]) == 3:
+            th = np.radians(g["goal"][2])
+            ax.annotate("", (tx + arrow * np.cos(th), ty + arrow * np.sin(th)), (tx, ty),
+                        arrowprops=dict(arrowstyle="-|>", color=color, lw=1.8), zorder=8)
         ax.annotate(str(i + 1), (tx, ty), xytext=(9, 7), textcoords="offset points", fontsize=12,
                     fontweight="bold", color=color, zorder=8)
-    handles = [Line2D([], [], ls="none", marker="o", ms=12, mfc=(0.17, 0.63, 0.17, 0.3), mec="tab:green",
-                      label=f"target reached, numbered\n(tolerance circle r = {tol * 1e3:.0f} mm)")]
-    if n_reached < len(targets):
+    kind = "pose (arrow: heading)" if goals and len(goals[0]["goal"]) == 3 else "target"
+    handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc=(0.17, 0.63, 0.17, 0.3), mec="tab:green",
+                          label=f"{kind} reached, numbered\n(tolerance circle r = {tol * 1e3:.0f} mm)"))
+    if not all(g.get("reached") for g in goals):
         handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc=(1.0, 0.5, 0.05, 0.3),
-                              mec="tab:orange", label="target not reached"))
+                              mec="tab:orange", label=f"{kind} not reached"))
+    return handles
+
+
+def _draw_last_goal_inset(ax, run: _Run, summary, scenario):
+    """A zoom of +-1 cm around the last goal: the tolerance circle at scale, the planned and
+    driven paths, and where the slider ended."""
+    from matplotlib.patches import Circle
+
+    g = summary["goals"][-1]
+    gx, gy = g["goal"][:2]
+    tol = float(summary.get("tolerance_m", 0.002))
+    half = max(5 * tol, 0.01)
+    # beside the axes, under the legend, so that it hides none of the path
+    ins = ax.inset_axes([1.06, 0.0, 0.3, 0.36])
+    for k, (t, plan) in enumerate(getattr(scenario, "plans", None) or []):
+        ins.plot(plan.Xs[0], plan.Xs[1], color="tab:green" if k == 0 else "tab:purple", lw=4, alpha=0.35)
+    ins.plot(run.x[:, 0], run.x[:, 1], color="black", lw=1.0)
+    color = "tab:green" if g.get("reached") else "tab:orange"
+    ins.add_patch(Circle((gx, gy), tol, fc=color, alpha=0.3, ec=color))
+    ins.plot(gx, gy, marker="x", color=color, ms=6, mew=2)
+    if len(run.x):
+        ins.plot(*run.x[-1, :2], marker="s", ms=5, color="black")
+    from matplotlib.ticker import FuncFormatter
+
+    ins.set_xlim(gx - half, gx + half)
+    ins.set_ylim(gy - half, gy + half)
+    ins.set_aspect("equal")
+    ins.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{(v - gx) * 1e3:+.0f}"))
+    ins.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{(v - gy) * 1e3:+.0f}"))
+    ins.yaxis.tick_right()
+    ins.tick_params(labelsize=6)
+    fe = summary.get("final_error") or {}
+    txt = "last goal (offsets in mm)"
+    if fe.get("position_m") is not None:
+        txt += f"\nended {fe['position_m'] * 1e3:.2f} mm off"
+    ins.set_title(txt, fontsize=7)
+
+
+def _draw_plans(ax, scenario):
+    """The planned nominal paths (reference = "path"): the first before the run, then each
+    replan from where it was made."""
+    from matplotlib.lines import Line2D
+
+    plans = getattr(scenario, "plans", None) or []
+    # wide and light, so that it shows beside and under the driven path it is tracked by
+    for k, (t, plan) in enumerate(plans):
+        ax.plot(plan.Xs[0], plan.Xs[1], color="tab:green" if k == 0 else "tab:purple", lw=5, alpha=0.35,
+                solid_capstyle="round", zorder=2)
+    handles = []
+    if plans:
+        handles.append(Line2D([], [], color="tab:green", lw=5, alpha=0.35, label="planned path (before the run)"))
+    if len(plans) > 1:
+        handles.append(Line2D([], [], color="tab:purple", lw=5, alpha=0.35,
+                              label=f"replanned path ({len(plans) - 1} replans)"))
     return handles
 
 
@@ -332,6 +405,10 @@ def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
     events = _events(summary)
     if summary.get("scenario") == "line":
         _plot_line_errors(axes[0], axes[1], run, summary)
+    elif summary.get("scenario") == "track":
+        from .track_plots import plot_track_errors
+
+        plot_track_errors(axes[0], axes[1], run, summary, scenario)
     else:
         _plot_target_errors(axes[0], axes[1], run, summary, scenario)
     _plot_contact(axes[2], run, slider, summary.get("p_y_max_m"))
@@ -347,14 +424,24 @@ def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
 def _plot_line_errors(ax_y, ax_th, run: _Run, summary):
     t, x = run.t, run.x
     tp, ts = summary.get("perturbed_at_s"), summary.get("settle_time_s")
-    ax_y.axhspan(-SETTLE_Y_MM, SETTLE_Y_MM, color="tab:green", alpha=0.15,
+    ax_y.axhspan(-SETTLE_Y_MM, SETTLE_Y_MM, color="tab:green", alpha=0.12,
                  label=f"settle band ±{SETTLE_Y_MM:g} mm")
+    ax_y.axhspan(-SUCCESS_Y_MM, SUCCESS_Y_MM, color="tab:green", alpha=0.3,
+                 label=f"success band ±{SUCCESS_Y_MM:g} mm\n(final error must end inside)")
     ax_y.plot(t, x[:, 1] * 1e3, color="tab:blue", label="y (nominal 0)")
     ax_y.set_ylabel("y error [mm]")
-    ax_th.axhspan(-SETTLE_THETA_DEG, SETTLE_THETA_DEG, color="tab:green", alpha=0.15,
+    ax_th.axhspan(-SETTLE_THETA_DEG, SETTLE_THETA_DEG, color="tab:green", alpha=0.12,
                   label=f"settle band ±{SETTLE_THETA_DEG:g}°")
+    ax_th.axhspan(-SUCCESS_THETA_DEG, SUCCESS_THETA_DEG, color="tab:green", alpha=0.3,
+                  label=f"success band ±{SUCCESS_THETA_DEG:g}°\n(final error must end inside)")
     ax_th.plot(t, np.degrees(x[:, 2]), color="tab:blue", label="θ (nominal 0)")
     ax_th.set_ylabel("θ error [deg]")
+    fe = summary.get("final_error")
+    if fe and t.size:  # the final error the success rule judges (against the reference at the end)
+        for ax, v, band in ((ax_y, 1e3 * fe["y"], SUCCESS_Y_MM), (ax_th, fe["theta_deg"], SUCCESS_THETA_DEG)):
+            inside = abs(v) < band
+            ax.plot(t[-1], v, marker="o" if inside else "X", ms=8, color="tab:green" if inside else "tab:red",
+                    mec="black", zorder=6, label=f"final error {v:+.2f} ({'inside' if inside else 'OUTSIDE'})")
     for ax in (ax_y, ax_th):
         if tp is not None and ts is not None:
             ax.axvline(tp + ts, color="tab:green", lw=1.5, label=f"settled at +{ts:.2f} s")
@@ -363,24 +450,36 @@ def _plot_line_errors(ax_y, ax_th, run: _Run, summary):
     if tp is not None and ts is None:
         ax_y.annotate("did not settle", (0.99, 0.05), xycoords="axes fraction", ha="right", fontsize=9,
                       color="tab:red")
+    if tp is None:
+        ax_y.annotate("no perturbation happened", (0.99, 0.05), xycoords="axes fraction", ha="right",
+                      fontsize=9, color="tab:red")
+
+
+def _goal_reached_times(summary) -> list:
+    goals = summary.get("goals")
+    if goals is None:
+        return list(summary.get("targets_reached_at_s") or [])
+    return [g["t_s"] for g in goals if g.get("reached")]
 
 
 def _plot_target_errors(ax_d, ax_th, run: _Run, summary, scenario):
-    targets = np.array(summary.get("targets") or getattr(scenario, "targets", ()), float).reshape(-1, 2)
-    tol = float(getattr(scenario, "tolerance", 0.01))
+    goals = summary.get("goals") or [{"goal": list(t)} for t in getattr(scenario, "targets", ())]
+    pts = np.array([g["goal"][:2] for g in goals], float).reshape(-1, 2)
+    tol = float(summary.get("tolerance_m", getattr(scenario, "tolerance", 0.01)))
     t, x = run.t, run.x
-    cur = _current_target_index(t, summary.get("targets_reached_at_s") or [], len(targets))
-    dist = np.hypot(x[:, 0] - targets[cur, 0], x[:, 1] - targets[cur, 1])
-    heading = np.arctan2(targets[cur, 1] - x[:, 1], targets[cur, 0] - x[:, 0])
-    heading = heading + 2 * np.pi * np.round((x[:, 2] - heading) / (2 * np.pi))
-    for j in np.unique(cur):  # one segment per target, so switches are not joined by a line
+    cur = _current_target_index(t, _goal_reached_times(summary), len(pts))
+    dist = np.maximum(np.hypot(x[:, 0] - pts[cur, 0], x[:, 1] - pts[cur, 1]), 1e-5)
+    poses = bool(goals) and len(goals[0]["goal"]) == 3
+    for j in np.unique(cur):  # one segment per goal, so switches are not joined by a line
         m = cur == j
-        ax_d.plot(t[m], dist[m], color=f"C{j % 10}", label=f"to target {j + 1}")
-        ax_th.plot(t[m], np.degrees(heading[m]), color="gray", ls="--", lw=1.0,
-                   label="heading to current target" if j == cur[0] else None)
-    ax_d.axhline(tol, color="tab:green", lw=1.0, ls=":", label=f"tolerance {tol * 1e3:.0f} mm")
-    ax_d.set_ylabel("distance to\ncurrent target [m]")
-    ax_d.set_ylim(bottom=0.0)
+        ax_d.plot(t[m], dist[m], color=f"C{j % 10}", label=f"to goal {j + 1}")
+        if poses:
+            th = np.radians(goals[j]["goal"][2])
+            th = th + 2 * np.pi * np.round((x[m, 2] - th) / (2 * np.pi))
+            ax_th.plot(t[m], np.degrees(th), color=f"C{j % 10}", ls="--", lw=1.0, label=f"goal {j + 1} heading")
+    ax_d.axhline(tol, color="tab:green", lw=1.0, ls=":", label=f"tolerance {tol * 1e3:g} mm")
+    ax_d.set_yscale("log")
+    ax_d.set_ylabel("distance to\ncurrent goal [m]")
     _legend_right(ax_d)
     ax_th.plot(t, np.degrees(x[:, 2]), color="tab:blue", label="θ")
     ax_th.set_ylabel("θ [deg]")
@@ -465,7 +564,7 @@ def _timing_figure(run: _Run, log: RunLog, summary):
     else:
         over = 0
     ax.axhline(h_ms, color="tab:red", lw=1.5, ls=":", label=f"control period h = {h_ms:.0f} ms")
-    _log_ms_axis(ax)
+    _log_ms_axis(ax, period_ms=h_ms)
     _mark_events(ax, _events(summary), _t_end(run), label_axis=True)
     _time_axis(ax, run)
     ax.set_ylabel("controller time [ms] (log)")
@@ -476,11 +575,24 @@ def _timing_figure(run: _Run, log: RunLog, summary):
     return fig
 
 
-def _log_ms_axis(ax):
-    """Log y axis with plain-number ticks at 1-2-5 steps."""
+def _log_ms_axis(ax, period_ms: float | None = None):
+    """Log y axis with plain-number ticks at 1-2-5 steps, plus a labelled tick at the
+    control period when given ("h = 30")."""
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
+    class _WithPeriod(LogLocator):
+        def tick_values(self, vmin, vmax):
+            ticks = super().tick_values(vmin, vmax)
+            if period_ms is None:
+                return ticks
+            return np.unique(np.r_[ticks[~np.isclose(ticks, period_ms, rtol=0.25)], period_ms])
+
+    def label(v, _):
+        if period_ms is not None and math.isclose(v, period_ms, rel_tol=1e-9):
+            return f"h = {v:g}"
+        return f"{v:g}"
+
     ax.set_yscale("log")
-    ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
-    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_major_locator(_WithPeriod(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(FuncFormatter(label))
     ax.yaxis.set_minor_formatter(NullFormatter())

@@ -14,9 +14,12 @@ import sys
 from pathlib import Path
 
 from . import config as config_mod
+from . import user_input
 from .params import SOLVERS
 from .progress import ProgressBar
 from .scenarios import SCENARIOS
+
+LONG_RUN_TICKS = 20_000  # warn before a run of more ticks than this
 
 EXAMPLES = """\
 examples:
@@ -25,7 +28,8 @@ examples:
   python -m pushslider_cg.run --set plant.mu_p=0.2 --set mpc.N=20   # model mismatch, shorter horizon
   python -m pushslider_cg.run --set disturbance.noise_std=[0,0.001,1,0] --set disturbance.delay_ticks=2
   python -m pushslider_cg.run --set disturbance.pushes_rate_hz=0.5 --set disturbance.seed=7  # random pushes
-  python -m pushslider_cg.run --config my.toml --print-config
+  python -m pushslider_cg.run --config my.toml --print-config > all.toml   # every setting, as TOML
+  python -m pushslider_cg.run --config all.toml                             # ... fed back
 """
 
 
@@ -40,9 +44,13 @@ def build_parser() -> argparse.ArgumentParser:
                     help="TOML file with [scenario] [plant] [model] [mpc] [disturbance] [miqp]")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="override one setting (repeatable), e.g. --set mpc.N=20 --set plant.mu_p=0.25")
-    ap.add_argument("--out", type=Path, default=None, help="output folder (default runs/<scenario>-<mode>)")
-    ap.add_argument("--print-config", action="store_true", help="print the resolved configuration and exit")
-    ap.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="output folder (default runs/<scenario>-<mode>-<solver>, e.g. runs/line-fom-osqp)")
+    ap.add_argument("--print-config", nargs="?", const="toml", default=None, choices=("toml", "json"),
+                    metavar="toml|json",
+                    help="print every setting in force and exit: as TOML (default; --config reads it back) "
+                         "or as JSON (the record in summary.json)")
+    ap.add_argument("--no-plots", "--no-plot", dest="no_plots", action="store_true", help="skip the PNG plots")
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     return ap
 
@@ -55,6 +63,29 @@ class Progress(ProgressBar):
                         f"theta = {math.degrees(x[2]):+6.1f} deg  ({self.elapsed:.1f} s)")
 
 
+def default_out(cfg: config_mod.RunConfig) -> Path:
+    """runs/<scenario>-<mode>-<solver>: runs with another solver do not overwrite each other."""
+    return Path("runs") / f"{cfg.scenario_name}-{cfg.mode}-{cfg.mpc_settings().solver}"
+
+
+def long_run_warning(n_ticks: int, h: float, duration: float, limit: int = LONG_RUN_TICKS) -> str | None:
+    """The warning before a run of more than ``limit`` ticks, or None."""
+    if n_ticks <= limit:
+        return None
+    minutes = n_ticks * 1e-3 / 60  # the Python tick takes about 1 ms or more (README, Benchmark)
+    return (f"{n_ticks:,} ticks (duration {duration:g} s / h = {h:g} s): this run takes at least "
+            f"~{minutes:.0f} min at ~1 ms per tick; Ctrl-C stops it")
+
+
+def slow_tick_warning(summary: dict) -> str | None:
+    """The warning after a run whose median controller time per tick exceeds the period."""
+    med, h = summary["tick_ms"]["median"], summary.get("h_s")
+    if med is None or h is None or med <= h * 1e3:
+        return None
+    return (f"median tick {med:.3g} ms exceeds the period h = {h * 1e3:g} ms: this controller could not run "
+            f"in real time at this h")
+
+
 def make_controller(cfg: config_mod.RunConfig):
     slider, settings = cfg.model_params(), cfg.mpc_settings()
     if cfg.mode == "fom":
@@ -63,8 +94,10 @@ def make_controller(cfg: config_mod.RunConfig):
         return FOMController(slider, settings)
     from . import miqp  # imported only when asked for
 
-    miqp.require_bonmin()
-    return miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings.from_dict(cfg.miqp))
+    ms = miqp.MIQPSettings.from_dict(cfg.miqp)
+    if ms.solver == "bonmin":
+        miqp.require_bonmin()
+    return miqp.MIQPController(slider=slider, settings=settings, miqp=ms)
 
 
 def write_trajectory(path: Path, log) -> None:
@@ -77,15 +110,35 @@ def write_trajectory(path: Path, log) -> None:
 
 
 def format_summary(s: dict) -> str:
+    success = str(s["success"])
+    if s.get("success_unmet"):
+        success += ": " + "; ".join(s["success_unmet"])
     rows = [("scenario", s["scenario"]), ("mode / solver", f"{s['mode']} / {s['solver']}"),
-            ("success", s["success"]), ("stop", s["stop_reason"]), ("contact lost", s["contact_lost"]),
-            ("simulated", f"{s['time_s']:.2f} s, {s['ticks']} ticks")]
+            ("success", success)]
+    if s.get("success_rule"):
+        rows.append(("success rule", s["success_rule"]))
+    rows += [("stop", s["stop_reason"]), ("contact lost", s["contact_lost"]),
+             ("simulated", _simulated(s))]
     if s["scenario"] == "line":
         e = s["final_error"]
+        if s.get("perturbed_at_s") is None:
+            settle = "no perturbation happened (the slider never reached perturb_at_x)"
+        elif s["settle_time_s"] is None:
+            settle = f"not settled after the perturbation at t = {s['perturbed_at_s']:.2f} s"
+        else:
+            settle = f"{s['settle_time_s']:.2f} s after the perturbation"
         rows += [("final error", f"x {e['x'] * 1e3:+.2f} mm, y {e['y'] * 1e3:+.2f} mm, theta {e['theta_deg']:+.2f} deg"),
-                 ("settle time", "not settled" if s["settle_time_s"] is None else f"{s['settle_time_s']:.2f} s after the perturbation")]
+                 ("settle time", settle)]
+    elif s["scenario"] == "track":
+        from .track import track_rows
+
+        rows += track_rows(s)
     else:
-        rows += [("targets reached", f"{s['targets_reached']} / {len(s['targets'])} at {s['targets_reached_at_s']} s")]
+        rows += goal_rows(s)
+    if s.get("obstacles") and s["scenario"] != "track":
+        rows.append(("clearance", f"min {s['min_clearance_m'] * 1e3:.1f} mm in closed loop (planned "
+                                  f"{s['planned_min_clearance_m'] * 1e3:.1f} mm, margin {s['margin_m'] * 1e3:g} mm)"
+                                  + (" COLLISION" if s["collided"] else "")))
     tm = s["tick_ms"]
     if tm["median"] is not None:
         rows.append(("tick time", f"median {tm['median']:.3f} ms, p95 {tm['p95']:.3f} ms, max {tm['max']:.3f} ms "
@@ -104,8 +157,57 @@ def format_summary(s: dict) -> str:
                                     f"{d['pushes_applied']} pushes (seed {d['seed']})"))
     if "miqp_fallbacks" in s:
         rows.append(("MIQP -> FOM fallbacks", s["miqp_fallbacks"]))
+    if "miqp_proven" in s:
+        rows.append(("MIQP ticks proven / limited", f"{s['miqp_proven']} / {s['miqp_limited']}"))
     width = max(len(r[0]) for r in rows)
     return "\n".join(f"  {k:<{width}}  {v}" for k, v in rows)
+
+
+def _simulated(s: dict) -> str:
+    text = f"{s['time_s']:.2f} s, {s['ticks']} ticks"
+    h, duration = s.get("h_s"), s.get("duration_s")
+    if h is not None:
+        text += f" of {h * 1e3:g} ms"
+        if duration is not None and s["stop_code"] == "duration" and abs(s["ticks"] * h - duration) > 1e-9 * duration:
+            text += f" (duration {duration:g} s rounded up to whole periods)"
+    return text
+
+
+def goal_rows(s: dict) -> list:
+    """Summary rows of the targets / poses scenarios: each goal, the rest error, planning."""
+    kind = "targets" if s["scenario"] == "targets" else "poses"
+    tol = f"{s['tolerance_m'] * 1e3:g} mm" + (f" / {s['angle_tolerance_deg']:g} deg" if kind == "poses" else "")
+    rows = [(f"{kind} reached", f"{s['goals_reached']} / {len(s['goals'])} within {tol} "
+                                f"(reference: {s['reference']})")]
+    for i, g in enumerate(s["goals"]):
+        where = ", ".join(f"{v:g}" for v in g["goal"])
+        if g["reached"]:
+            what = f"reached at {g['t_s']:.2f} s, {g['position_error_m'] * 1e3:.2f} mm"
+            if g.get("angle_error_deg") is not None:
+                what += f", {g['angle_error_deg']:.2f} deg"
+        else:
+            what = "NOT reached"
+        rows.append((f"  goal {i + 1} ({where})", what))
+    fe = s.get("final_error")
+    if fe:
+        state = "at rest at the last goal" if fe["at_rest"] else f"heading for goal {fe['goal']}"
+        rows.append(("final error", f"{fe['position_m'] * 1e3:.2f} mm" +
+                     ("" if fe["angle_deg"] is None else f", {fe['angle_deg']:.2f} deg") + f" ({state})"))
+    if s["reference"] == "path":
+        pm = s["planning_ms"]
+        text = f"initial plan {pm['initial']:.1f} ms; {s['replans']} replans"
+        if s["replans"]:
+            text += f" (median {pm['replan_median']:.1f} ms, max {pm['replan_max']:.1f} ms, at " + \
+                ", ".join(f"{e['t_s']:.2f} s" for e in s["replan_events"]) + ")"
+        rows.append(("planning", text))
+        te = s["tracking_error_mm"]
+        if te["max"] is not None:
+            rows.append(("off the nominal", f"median {te['median']:.2f} mm, p95 {te['p95']:.2f} mm, max {te['max']:.2f} mm"))
+        tn = s["tick_with_nominal_ms"]
+        if tn["max"] is not None:
+            rows.append(("tick + nominal", f"median {tn['median']:.3f} ms, max {tn['max']:.3f} ms; "
+                                           f"{s['ticks_over_period']} ticks over the period"))
+    return rows
 
 
 def main(argv=None) -> int:
@@ -113,57 +215,92 @@ def main(argv=None) -> int:
     try:
         cfg = config_mod.load(args.config, args.overrides, scenario=args.scenario, mode=args.mode, solver=args.solver)
         if args.print_config:
-            print(json.dumps(cfg.resolved(), indent=2))
-            return 0
-        return _run(cfg, args)
+            return _print_config(cfg, args.print_config)
+        out = user_input.check_output_dir(args.out or default_out(cfg), "--out")
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    return _run(cfg, args, out)
 
 
-def _run(cfg, args) -> int:
+def _print_config(cfg, fmt: str) -> int:
+    text = cfg.to_toml() if fmt == "toml" else json.dumps(cfg.resolved(), indent=2) + "\n"
+    try:
+        sys.stdout.write(text)
+        sys.stdout.flush()
+    except BrokenPipeError:  # e.g. --print-config | head: the reader has all it wanted
+        return user_input.stdout_closed_quietly()
+    return 0
+
+
+def _run(cfg, args, out: Path) -> int:
     from .plant import Plant
-    from .simulate import run_closed_loop, summarize
+    from .simulate import run_closed_loop, summarize, tick_count
 
+    scenario, plant_params = cfg.make_scenario(), cfg.plant_params()
+    settings = cfg.mpc_settings()
+    warning = long_run_warning(tick_count(scenario.duration, settings.h), settings.h, scenario.duration)
+    if warning:
+        user_input.warn(warning)
+    plots = not args.no_plots and user_input.have_matplotlib()
     try:
         controller = make_controller(cfg)
     except RuntimeError as e:  # e.g. the MIQP solver plugin is not available
         print(f"error: {e}", file=sys.stderr)
         return 1
-    scenario, plant_params = cfg.make_scenario(), cfg.plant_params()
-    out = args.out or Path("runs") / f"{cfg.scenario_name}-{cfg.mode}"
-    out.mkdir(parents=True, exist_ok=True)
     settings = controller.settings
+    try:  # a planned reference with obstacles, or a track reference: planned (and reported) before the run
+        from .track import plan_before_run
+
+        notes = plan_before_run(scenario, cfg.model_params(), settings)
+    except ValueError as e:  # no feasible route (planner.PlanningError)
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    for line in notes:
+        print(line, file=sys.stderr)
     print(f"{cfg.scenario_name} scenario, {cfg.mode} controller ({settings.solver}), N = {settings.N}, "
           f"h = {settings.h} s; writing to {out}/", file=sys.stderr)
     progress = Progress(f"{cfg.scenario_name}/{cfg.mode}", enabled=not args.quiet)
-    log = run_closed_loop(scenario, controller, Plant(plant_params), cfg.plant_substeps(), progress,
-                          disturbance=cfg.disturbance_settings())
-    progress.close()
+    try:
+        log = run_closed_loop(scenario, controller, Plant(plant_params), cfg.plant_substeps(), progress,
+                              disturbance=cfg.disturbance_settings())
+    except KeyboardInterrupt:  # Ctrl-C: say so in one line, no traceback
+        progress.close("interrupted")
+        print(f"interrupted (Ctrl-C) after {progress.elapsed:.1f} s; nothing written to {out}/", file=sys.stderr)
+        return 130
+    progress.close(None if log.stop_code == "duration" else f"ended at t = {log.final_t:.2f} s: {log.stop_reason}")
     # the MIQP is solved by Bonmin; its FOM fallback (and the QP polish) use settings.solver
-    solver = settings.solver if cfg.mode == "fom" else f"bonmin (FOM fallback: {settings.solver})"
+    solver = settings.solver if cfg.mode == "fom" else (
+        f"{controller.miqp.solver} (QPs: osqp)" if controller.miqp.solver == "bnb"
+        else f"bonmin (FOM fallback: {settings.solver})")
     summary = summarize(log, scenario, cfg.mode, solver)
     summary["h_s"] = settings.h
+    summary["duration_s"] = scenario.duration
     summary["p_y_max_m"] = settings.p_y_max
     if hasattr(controller, "miqp_fallbacks"):
         summary["miqp_fallbacks"] = controller.miqp_fallbacks
+    if getattr(controller, "bnb", None) is not None:
+        summary["miqp_proven"] = controller.miqp_proven
+        summary["miqp_limited"] = controller.miqp_limited
     summary["config"] = cfg.resolved()
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     write_trajectory(out / "trajectory.csv", log)
     written = ["summary.json", "trajectory.csv"]
-    if not args.no_plots:
+    if plots:
         written += _plots(log, summary, scenario, plant_params, out)
     print(format_summary(summary))
     print(f"  wrote {', '.join(written)} to {out}/")
+    if not args.no_plots and not plots:
+        print(f"note: {user_input.PLOT_HINT}", file=sys.stderr)
+    warning = slow_tick_warning(summary)
+    if warning:
+        user_input.warn(warning)
     return 0  # the run completed; whether the controller succeeded is in the summary
 
 
 def _plots(log, summary, scenario, slider, out) -> list[str]:
-    try:
-        from .plots import make_plots
-    except ImportError as e:
-        print(f"  (no plots: {e}; install with pip install '.[plot]')", file=sys.stderr)
-        return []
+    from .plots import make_plots
+
     return [p.name for p in make_plots(log, summary, scenario, slider, out)]
 
 

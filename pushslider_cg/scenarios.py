@@ -2,10 +2,13 @@
 
 * ``line``: track x*(t) = [v t, 0, 0, 0], u* = [v, 0]; when the slider first
   reaches x = perturb_at_x its state jumps by ``perturbation``.
-* ``targets``: push the slider through targets in turn; each tick the nominal is
-  the straight line at speed v from the slider towards the current target
-  (the paper's frame F_c, expressed here in world coordinates).  Optionally its
-  state jumps by ``perturbation`` once, at time ``perturb_at_s`` (default: none).
+* ``targets``: push the slider through points [x, y] in turn and stop at the last;
+  ``poses``: the same through poses [x, y, theta_deg].  The default nominal
+  (``reference = "path"``) is planned through all goals before the run and tracked
+  along its own time; ``reference = "paper"`` is the paper's: each tick, the straight
+  line at speed v from the slider towards the current target (the frame F_c, in
+  world coordinates).  Optionally the state jumps by ``perturbation`` once, at time
+  ``perturb_at_s`` (default: none).
 
 ``make_scenario`` is the validated entry point: unknown keys and bad values raise
 ValueError naming the field and the value.
@@ -18,17 +21,46 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .params import check_finite, check_positive
+from .planner import PlannerSettings, check_goals, plan_path
+from .tracking import PathTracker
+from .user_input import check_choice, check_known
+from .obstacles import check_obstacles, plan_clear_route
+from .track import TRACK_KEYS, TrackScenario
 
-SCENARIOS = ("line", "targets")
+SCENARIOS = ("line", "targets", "poses", "track")
 # The keys a user may set for each scenario ([scenario] section, make_scenario keywords).
 SCENARIO_KEYS = {
     "line": ("perturbation", "perturb_at_x", "duration", "velocity", "x0"),
-    "targets": ("targets", "tolerance", "duration", "velocity", "x0", "perturbation", "perturb_at_s"),
+    "targets": ("targets", "tolerance", "duration", "velocity", "x0", "perturbation", "perturb_at_s",
+                "reference", "turn_fraction", "approach_length", "replan_distance", "replan_angle_deg",
+                "obstacles", "margin"),
+    "poses": ("poses", "tolerance", "angle_tolerance_deg", "duration", "velocity", "x0", "perturbation",
+              "perturb_at_s", "reference", "turn_fraction", "approach_length", "replan_distance",
+              "replan_angle_deg", "obstacles", "margin"),
+    "track": TRACK_KEYS,  # track.py: a user's reference, made feasible, tracked in time
 }
 
 
-def _straight_nominal(start_xy, heading: float, v: float, N: int, h: float, t0: float = 0.0):
-    """States (4, N+1) and inputs (2, N) of a straight push at speed v along `heading`."""
+def straight_nominal(start_xy, heading: float, v: float, N: int, h: float, t0: float = 0.0):
+    """The nominal of a straight push, for ``FOMController.control(x0, Xs, Us)``.
+
+    start_xy: (x, y) [m] where the push starts (at time 0); heading: direction of travel and
+    the slider's orientation theta [rad]; v: pushing speed [m/s] (the nominal input is
+    u* = [v, 0], straight on, contact at the face centre p_y = 0); N: horizon [steps];
+    h: period [s]; t0: time [s] of the first nominal step (the line scenario's t).
+
+    Returns Xs, shape (4, N+1), rows [x m, y m, theta rad, p_y m] at t0 + n h, n = 0..N,
+    and Us, shape (2, N), rows [v_n m/s, v_t m/s].  ValueError on a bad argument.
+    """
+    if isinstance(N, bool) or not isinstance(N, (int, np.integer)) or N < 1:
+        raise ValueError(f"N must be an integer >= 1, got {N!r}")
+    check_positive("h", h)
+    check_finite("v", v)
+    check_finite("heading", heading)
+    check_finite("t0", t0)
+    if isinstance(start_xy, (str, bytes)) or len(start_xy) != 2:
+        raise ValueError(f"start_xy must be (x, y), got {start_xy!r}")
+    check_finite("start_xy[0]", start_xy[0]), check_finite("start_xy[1]", start_xy[1])
     s = v * (t0 + h * np.arange(N + 1))
     Xs = np.zeros((4, N + 1))
     Xs[0] = start_xy[0] + s * math.cos(heading)
@@ -37,6 +69,9 @@ def _straight_nominal(start_xy, heading: float, v: float, N: int, h: float, t0: 
     Us = np.zeros((2, N))
     Us[0] = v
     return Xs, Us
+
+
+_straight_nominal = straight_nominal  # the former, private name
 
 
 @dataclass
@@ -60,7 +95,8 @@ class LineScenario:
         self.perturbed_at: float | None = None
 
     def initial_state(self) -> np.ndarray:
-        return np.array(self.x0, float)
+        """x0 [x m, y m, theta deg, p_y m] of the configuration as a state (theta in rad)."""
+        return _deg_to_rad_state(self.x0)
 
     def delta(self) -> np.ndarray:
         d = np.array(self.perturbation, float)
@@ -84,74 +120,289 @@ class LineScenario:
         return False
 
 
-@dataclass
-class TargetsScenario:
-    name: str = "targets"
-    velocity: float = 0.05
-    targets: tuple = ((0.23, -0.11), (0.23, 0.11), (0.3, 0.08))
-    tolerance: float = 0.01
-    duration: float = 60.0
-    x0: tuple = (0.0, 0.0, 0.0, 0.0)
-    perturbation: tuple = (0.0, 0.0, 0.0, 0.0)  # [x m, y m, theta deg, p_y m], applied once
-    perturb_at_s: float = 0.0  # when (ignored while the perturbation is zero)
-    reached: list = field(default_factory=list)
+class _GoalScenario:
+    """Shared by ``targets`` and ``poses``: a list of goals, reached in order.
 
-    def __post_init__(self):
+    reference = "path" (default): a nominal planned through every goal before the run
+    (``planner.plan_path``: sticking contact, |p_y| = 0, the turns within ``turn_fraction``
+    of the motion cone), tracked along its own time (``tracking.PathTracker``), and planned
+    again from the measured state when the slider is pushed more than ``replan_distance``
+    (m) or ``replan_angle_deg`` off it, or when the nominal passes a goal that was not
+    reached.  The slider comes to rest at the last goal and the run ends there.
+    reference = "paper": each tick, the straight line from the slider towards the current
+    goal at speed ``velocity`` (the paper's frame F_c); the heading of a pose is not steered.
+
+    A goal counts as reached when the driven path (linear between ticks) comes within
+    ``tolerance`` (m) of it, for poses with the heading within ``angle_tolerance_deg``
+    at that moment: with the "path" reference at the closest approach inside the
+    tolerance, with the "paper" reference (which switches goals there) on entering it.
+    The last goal of the "path" reference counts when the slider is within them at rest.
+    """
+
+    with_heading = False
+
+    def _validate_common(self):
         self.velocity = check_positive("scenario.velocity", self.velocity)
         self.duration = check_positive("scenario.duration", self.duration)
         self.tolerance = check_positive("scenario.tolerance", self.tolerance)
-        if isinstance(self.targets, (str, bytes)) or not hasattr(self.targets, "__iter__"):
-            raise ValueError(f"scenario.targets must be a list of [x, y], got {self.targets!r}")
-        tg = [tuple(_vector(f"scenario.targets[{i}]", t, 2)) for i, t in enumerate(self.targets)]
-        if not tg:
-            raise ValueError("scenario.targets must not be empty")
-        self.targets = tuple(tg)
+        self.angle_tolerance_deg = check_positive("scenario.angle_tolerance_deg", self.angle_tolerance_deg)
         self.x0 = _vector("scenario.x0", self.x0, 4)
         self.perturbation = _vector("scenario.perturbation", self.perturbation, 4)
         self.perturb_at_s = check_finite("scenario.perturb_at_s", self.perturb_at_s)
         if self.perturb_at_s < 0:
             raise ValueError(f"scenario.perturb_at_s must be >= 0, got {self.perturb_at_s!r}")
+        if self.reference not in REFERENCES:
+            raise ValueError(f"scenario.reference must be one of {list(REFERENCES)}, got {self.reference!r}")
+        self.replan_distance = check_positive("scenario.replan_distance", self.replan_distance)
+        self.replan_angle_deg = check_positive("scenario.replan_angle_deg", self.replan_angle_deg)
+        try:
+            self.planner_settings = PlannerSettings(speed=self.velocity, turn_fraction=self.turn_fraction,
+                                                    approach_length=self.approach_length)
+        except ValueError as e:
+            raise ValueError(str(e).replace("planner.", "scenario.", 1)) from None
+        self.obstacles, self.margin = check_obstacles(self.obstacles, self.margin)  # obstacles.py
+        self._slider, self._mpc = None, None
         self.reset()
+
+    # ---- set-up -------------------------------------------------------
+    def attach(self, slider, mpc) -> None:
+        """The controller's model and MPC settings, which the planner must respect."""
+        self._slider, self._mpc = slider, mpc
 
     def reset(self):
         self.current = 0
-        self.reached = []
+        self.reached: list = []  # times (s) at which goals were reached, in order
+        self.goal_log: list = [None] * len(self.goals)  # per goal: (t, position error, angle error)
         self.perturbed_at: float | None = None
+        self.replans: list = []  # (t s, planning time s, why)
+        self.plan = None
+        self.plans: list = []  # (t, Plan) of every plan, for the plots
+        self.tracker = None
+        self.initial_plan_s: float | None = None
+        self._last_x = None
+        self._last_t = None
+        self._plan_first_goal = 0
+        self._last_goal_pos = None  # distance to the last goal at the previous tick
+        self.deviations: list = []  # (t, position m, heading rad) from the nominal, each tick
 
     def initial_state(self) -> np.ndarray:
-        return np.array(self.x0, float)
+        """x0 [x m, y m, theta deg, p_y m] of the configuration as a state (theta in rad)."""
+        return _deg_to_rad_state(self.x0)
 
     def delta(self) -> np.ndarray:
         d = np.array(self.perturbation, float)
         d[2] = math.radians(d[2])
         return d
 
-    def before_tick(self, t: float, x: np.ndarray):
+    # ---- goals --------------------------------------------------------
+    def _goal_error(self, x, i) -> tuple[float, float | None]:
+        g = self.goals[i]
+        pos = math.dist(x[:2], g.xy)
+        if g.theta is None:
+            return pos, None
+        return pos, abs(math.degrees(float(np.angle(np.exp(1j * (x[2] - g.theta))))))
+
+    def _within(self, pos, ang) -> bool:
+        return pos < self.tolerance and (ang is None or ang < self.angle_tolerance_deg)
+
+    def _closest_on_segment(self, a, b, i):
+        """The point of the driven segment a -> b (linear between ticks) nearest goal i, as a
+        state and the fraction along the segment."""
+        g = np.array(self.goals[i].xy)
+        d = b[:2] - a[:2]
+        L2 = float(d @ d)
+        f = 0.0 if L2 == 0 else float(np.clip((g - a[:2]) @ d / L2, 0.0, 1.0))
+        return a + f * (b - a), f
+
+    def _check_goals(self, t, x) -> str | None:
         event = None
+        last = len(self.goals) - 1
+        while self.current < len(self.goals):
+            i = self.current
+            if self.reference == "path" and i == last:
+                # the last goal, where the slider comes to rest: within the tolerances once the
+                # nominal has come to rest there, or near its end and no longer closing in (a
+                # slider stopped a fraction of a millimetre short never projects onto the end)
+                pos, ang = self._goal_error(x, i)
+                closing = self._last_goal_pos is None or pos < self._last_goal_pos - 1e-6
+                self._last_goal_pos = pos
+                tr = self.tracker
+                at_rest = self._last_x is None or (tr is not None and (
+                    tr.at_end or (tr.tau > tr.plan.t_end - 1.0 and not closing)))
+                if not (at_rest and self._within(pos, ang)):
+                    break
+                ts, xs = t, x
+            else:
+                a = x if self._last_x is None else self._last_x
+                xs, f = self._closest_on_segment(a, x, i)
+                pos, ang = self._goal_error(xs, i)
+                if not self._within(pos, ang):
+                    break
+                if self.reference == "path" and f >= 1.0:
+                    break  # still closing in: count the goal at its closest approach
+                ts = t if self._last_t is None else self._last_t + f * (t - self._last_t)
+            self.goal_log[i] = (ts, pos, ang)
+            self.reached.append(ts)
+            event = f"goal {i + 1} {self._goal_text(i)} reached at t = {ts:.2f} s ({pos * 1e3:.2f} mm" + (
+                "" if ang is None else f", {ang:.2f} deg") + ")"
+            self.current += 1
+        return event
+
+    def _goal_text(self, i) -> str:
+        g = self.goals[i]
+        xy = f"({g.xy[0]:.4g}, {g.xy[1]:.4g})"
+        return xy if g.theta is None else f"{xy[:-1]}, {math.degrees(g.theta):.4g} deg)"
+
+    def before_tick(self, t: float, x: np.ndarray):
+        events = []
+        e = self._check_goals(t, x)
+        if e:
+            events.append(e)
         if self.perturbed_at is None and any(self.perturbation) and t >= self.perturb_at_s - 1e-12:
             self.perturbed_at = t
             x = x + self.delta()
-            event = f"perturbation {list(self.perturbation)} at t = {t:.2f} s"
-        while self.current < len(self.targets) and math.dist(x[:2], self.targets[self.current]) < self.tolerance:
-            self.reached.append(t)
-            event = f"target {self.current + 1} {list(self.targets[self.current])} reached at t = {t:.2f} s"
-            self.current += 1
-        return x, event
+            events.append(f"perturbation {list(self.perturbation)} at t = {t:.2f} s")
+        self._last_x, self._last_t = np.array(x, float), t
+        return x, ("; ".join(events) or None)
 
     def done(self) -> bool:
-        return self.current >= len(self.targets)
+        return self.current >= len(self.goals)
 
+    # ---- nominal ------------------------------------------------------
     def heading(self, x: np.ndarray) -> float:
-        """Direction to the target, unwrapped to the branch nearest the slider's theta."""
-        tx, ty = self.targets[min(self.current, len(self.targets) - 1)]
+        """Direction to the current goal, unwrapped to the branch nearest the slider's theta."""
+        tx, ty = self.goals[min(self.current, len(self.goals) - 1)].xy
         th = math.atan2(ty - x[1], tx - x[0])
         return th + 2 * math.pi * round((x[2] - th) / (2 * math.pi))
 
     def nominal(self, t: float, x: np.ndarray, N: int, h: float):
-        return _straight_nominal(x[:2], self.heading(x), self.velocity, N, h)
+        if self.reference == "paper":
+            return straight_nominal(x[:2], self.heading(x), self.velocity, N, h)
+        if self.tracker is None:
+            self._replan(t, x, "initial plan")
+        self._now = t
+        self.tracker.project(x)
+        why = self._replan_reason(x)
+        if why:
+            self._replan(t, x, why)
+            self.tracker.project(x)
+        self.deviations.append((t, *self.tracker.deviation(x)))
+        return self.tracker.window(N, h)
 
-    def reference(self, t: float) -> np.ndarray | None:
+    def _replan_reason(self, x) -> str | None:
+        pos, ang = self.tracker.deviation(x)
+        if pos > self.replan_distance:
+            return f"{pos * 1e3:.1f} mm off the nominal"
+        if math.degrees(ang) > self.replan_angle_deg:
+            return f"{math.degrees(ang):.1f} deg off the nominal"
+        # stalled: the slider has not moved on along the nominal for STALL_S while the nominal
+        # has not come to rest (the MPC can settle on u ~ 0 with the contact far off the
+        # nominal's p_y* = 0, e.g. after a push); a plan from where it is gets it going again
+        self._progress.append((self._now, self.tracker.tau))
+        while self._progress and self._progress[0][0] < self._now - STALL_S - 1e-9:
+            self._progress.pop(0)
+        t_old, tau_old = self._progress[0]
+        if (self._now - t_old >= STALL_S - 1e-9 and self.tracker.tau - tau_old < 0.1 * STALL_S
+                and not self.tracker.at_end):
+            return f"stalled ({(self.tracker.tau - tau_old) * 1e3:.0f} ms of nominal in {STALL_S:g} s)"
+        times = self.plan.goal_times
+        k = self.current - self._plan_first_goal  # the current goal's index within this plan
+        if 0 <= k < len(times) - 1 and self.tracker.tau > times[k] + 1.0:
+            return f"goal {self.current + 1} passed without reaching it"
         return None
+
+    def _replan(self, t, x, why: str) -> None:
+        remaining = self.goals[self.current:]
+        # a replan runs inside a control tick with the same heading search as the first plan:
+        # a search every 30 deg instead of 10 made the paper targets' route 39 % longer and
+        # saved little (the bench_planner command measures both)
+        if self.obstacles:  # Dubins route with detours around the obstacles (obstacles.py)
+            plan = plan_clear_route(x, remaining, self._slider, self._mpc, self.planner_settings, self.obstacles,
+                                    self.margin, strict=self.plan is None)  # in a run: never raises
+            if not plan.clear:
+                why += "; no route clear of the obstacles found: the least-violating one"
+        else:
+            plan = plan_path(x, remaining, self._slider, self._mpc, self.planner_settings)
+        self._plan_first_goal = self.current
+        self.plan, self.tracker = plan, PathTracker(plan)
+        self._progress = []  # (t, tau) over the last STALL_S, for the stall test
+        self.plans.append((t, plan))
+        if self.initial_plan_s is None:
+            self.initial_plan_s = plan.plan_time_s
+        else:
+            self.replans.append((t, plan.plan_time_s, why))
+
+    def prepare(self, x0) -> None:
+        """Plan before the run starts (the "path" reference), so the first tick does not."""
+        if self.reference == "path" and self.tracker is None:
+            self._replan(0.0, np.asarray(x0, float), "initial plan")
+
+
+REFERENCES = ("path", "paper")
+STALL_S = 0.6  # s without progress along the nominal that count as stalled
+
+
+@dataclass(eq=False)
+class TargetsScenario(_GoalScenario):
+    """Points [x, y] (m) with a free final heading; see _GoalScenario."""
+
+    name: str = "targets"
+    targets: tuple = ((0.23, -0.11), (0.23, 0.11), (0.3, 0.08))
+    velocity: float = 0.05
+    tolerance: float = 0.002
+    angle_tolerance_deg: float = 2.0  # unused for points
+    duration: float = 90.0
+    x0: tuple = (0.0, 0.0, 0.0, 0.0)
+    perturbation: tuple = (0.0, 0.0, 0.0, 0.0)  # [x m, y m, theta deg, p_y m], applied once
+    perturb_at_s: float = 0.0  # when (ignored while the perturbation is zero)
+    reference: str = "path"
+    turn_fraction: float = 0.6
+    approach_length: float = 0.03
+    replan_distance: float = 0.03
+    replan_angle_deg: float = 45.0
+    obstacles: tuple = ()  # [[x m, y m, r m], ...] circles the footprint keeps clear of (obstacles.py)
+    margin: float = 0.0  # m, extra clearance of the planned route
+
+    def __post_init__(self):
+        self.goals = check_goals(self.targets, "scenario.targets", with_heading=False)
+        self.targets = tuple(g.xy for g in self.goals)
+        self._validate_common()
+
+
+@dataclass(eq=False)
+class PosesScenario(_GoalScenario):
+    """Poses [x m, y m, theta_deg] to pass through in turn, at rest at the last; see _GoalScenario."""
+
+    name: str = "poses"
+    poses: tuple = ((0.25, 0.0, 90.0), (0.1, 0.15, 180.0), (0.0, 0.0, -90.0))
+    velocity: float = 0.05
+    tolerance: float = 0.002
+    angle_tolerance_deg: float = 2.0
+    duration: float = 150.0
+    x0: tuple = (0.0, 0.0, 0.0, 0.0)
+    perturbation: tuple = (0.0, 0.0, 0.0, 0.0)
+    perturb_at_s: float = 0.0
+    reference: str = "path"
+    turn_fraction: float = 0.6
+    approach_length: float = 0.03
+    replan_distance: float = 0.03
+    replan_angle_deg: float = 45.0
+    obstacles: tuple = ()  # [[x m, y m, r m], ...] circles the footprint keeps clear of (obstacles.py)
+    margin: float = 0.0  # m, extra clearance of the planned route
+
+    with_heading = True
+
+    def __post_init__(self):
+        self.goals = check_goals(self.poses, "scenario.poses", with_heading=True)
+        self.poses = tuple((g.xy[0], g.xy[1], math.degrees(g.theta)) for g in self.goals)
+        self._validate_common()
+
+
+def _deg_to_rad_state(v) -> np.ndarray:
+    """[x m, y m, theta deg, p_y m] (configuration units) -> a state [x, y, theta rad, p_y]."""
+    x = np.array(v, float)
+    x[2] = math.radians(x[2])
+    return x
 
 
 def _vector(name, v, n):
@@ -163,12 +414,36 @@ def _vector(name, v, n):
     return vals
 
 
+def key_hints(name: str) -> dict:
+    """For the unknown-key message: key -> which other scenarios take it."""
+    homes: dict = {}
+    for other, keys in SCENARIO_KEYS.items():
+        for k in keys:
+            if other != name and k not in SCENARIO_KEYS.get(name, ()):
+                homes.setdefault(k, []).append(repr(other))
+    return {k: f"a key of scenario {' and '.join(v)}" for k, v in homes.items()}
+
+
+# The paper's experiments as it ran them (the benchmark and the FOM-vs-MIQP comparison replay
+# these): targets on the straight-to-target nominal, switched within 1 cm, for 60 s.
+PAPER_SETTINGS = {"line": {}, "targets": {"reference": "paper", "tolerance": 0.01, "duration": 60.0},
+                  "poses": {"reference": "paper"}}
+
+
+def paper_experiment(name: str, **kw):
+    """The paper's experiment ``name`` (PAPER_SETTINGS), with any settings changed by ``kw``."""
+    return make_scenario(name, **{**PAPER_SETTINGS.get(name, {}), **kw})
+
+
 def make_scenario(name: str, **kw):
-    """The scenario ``name`` with the given settings (see SCENARIO_KEYS); ValueError on bad input."""
-    if not isinstance(name, str) or name not in SCENARIOS:
-        raise ValueError(f"unknown scenario {name!r}; choose one of {list(SCENARIOS)}")
-    unknown = sorted(set(kw) - set(SCENARIO_KEYS[name]))
-    if unknown:
-        raise ValueError(f"[scenario] unknown key(s) {unknown} for scenario {name!r}; "
-                         f"known: {sorted(SCENARIO_KEYS[name])}")
-    return (LineScenario if name == "line" else TargetsScenario)(**kw)
+    """The scenario ``name`` (one of SCENARIOS) with the given settings, the keys of the
+    ``[scenario]`` TOML section (SCENARIO_KEYS[name]); ValueError naming the key on bad input.
+
+    Units as in the TOML file: positions m, speeds m/s, times s, and the perturbation (and
+    x0) given as [x m, y m, theta deg, p_y m] -- degrees here, radians in every state the
+    scenario hands to a controller.  E.g. ``make_scenario("line", duration=3.0,
+    perturbation=[0, 0.01, 15, 0])``."""
+    check_choice("scenario", name, SCENARIOS)
+    check_known("scenario", kw, SCENARIO_KEYS[name], context=f" for scenario {name!r}", hints=key_hints(name))
+    return {"line": LineScenario, "targets": TargetsScenario, "poses": PosesScenario,
+            "track": TrackScenario}[name](**kw)

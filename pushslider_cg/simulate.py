@@ -12,6 +12,10 @@ from .plant import Plant
 
 @dataclass
 class Tick:
+    """One control period of a run: time t [s], true state x (4,) [x m, y m, theta rad, p_y m],
+    input u (2,) [v_n, v_t] m/s held over [t, t + h), winning family, plant mode, controller
+    time tick_s [s], per-family costs, fallback; x_meas, u_cmd with disturbances on."""
+
     t: float
     x: np.ndarray  # true state at the start of the tick (after pushes and scripted events)
     u: np.ndarray  # input the plant got over the tick
@@ -22,6 +26,7 @@ class Tick:
     fallback: str | None = None
     x_meas: np.ndarray | None = None  # what the controller saw, when disturbances are on
     u_cmd: np.ndarray | None = None  # what the controller commanded, when disturbances are on
+    nominal_s: float = 0.0  # time to make this tick's nominal (tracking, and any replan)
 
 
 # Why a run stopped: RunLog.stop_code (stable, for tables) and stop_reason (for people).
@@ -31,6 +36,10 @@ STOP_CODES = ("duration", "targets_reached", "left_face", "diverged", "measureme
 
 @dataclass
 class RunLog:
+    """A closed-loop run (``run_closed_loop``): ticks (list of Tick), events [(t s, text)],
+    stop_code / stop_reason (why it ended: STOP_CODES), final_state (4,) and final_t [s],
+    contact_lost; ``array("tick_s")`` gathers one Tick attribute over the run."""
+
     scenario: str
     ticks: list = field(default_factory=list)
     events: list = field(default_factory=list)  # (t, text)
@@ -66,6 +75,14 @@ class RecordingController:
         return self.inner.control(x0, Xs, Us)
 
 
+def tick_count(duration: float, h: float) -> int:
+    """Control ticks of a run of ``duration`` s at period ``h`` s: enough whole periods to
+    cover the duration (5.0 s at 30 ms: 167 ticks, 5.01 s simulated); a duration that is a
+    whole number of periods up to rounding (6.0 s at 30 ms) gives exactly that number."""
+    n = duration / h
+    return max(1, int(math.ceil(n - 1e-9 * max(1.0, n))))
+
+
 def _left_face(log: "RunLog", x: np.ndarray, t: float) -> None:
     log.contact_lost = True
     log.stop("left_face", f"contact left the face (|p_y| = {abs(x[3]):.4f} m > b/2)", t)
@@ -74,6 +91,16 @@ def _left_face(log: "RunLog", x: np.ndarray, t: float) -> None:
 def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, progress=None,
                     disturbance=None) -> RunLog:
     """Simulate until the scenario is done, contact is lost, or its duration ends.
+
+    scenario: from ``make_scenario``; controller: anything with ``settings`` (N, h) and
+    ``control(x0 (4,), Xs (4, N+1), Us (2, N))`` returning an object with ``u`` (2,) m/s
+    (``FOMController``, ``CFOMController``, the MIQP); plant: a ``Plant`` (its params may
+    differ from the controller's model); substeps: RK4 sub-steps per period h; progress:
+    called as ``progress(k, n_ticks, t, x)`` after each tick.  The run has
+    ``tick_count(duration, h)`` ticks at most.  Returns a ``RunLog``: ``ticks`` (one
+    ``Tick`` per period: time t s, state x (4,) [x m, y m, theta rad, p_y m], input u (2,)
+    m/s, winning family, plant mode, controller time tick_s), ``events``, ``stop_code`` /
+    ``stop_reason``, ``final_state`` (4,) and ``final_t`` s.
 
     ``disturbance``: a ``disturbances.DisturbanceSettings`` (measurement noise, actuation
     delay, random pushes; deterministic given its seed) or None.  The run stops, with
@@ -90,10 +117,14 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
     dist = None
     if disturbance is not None and getattr(disturbance, "active", True):
         dist = disturbance.start(h, scenario.duration)
+    if hasattr(scenario, "attach"):  # a planned reference must respect the controller's model
+        scenario.attach(getattr(controller, "slider", None), controller.settings)
     scenario.reset()
     x = scenario.initial_state()
+    if hasattr(scenario, "prepare"):
+        scenario.prepare(x)  # plan before the first tick
     log = RunLog(scenario.name)
-    n_ticks = int(round(scenario.duration / h))
+    n_ticks = tick_count(scenario.duration, h)
     for k in range(n_ticks):
         t = k * h
         if dist is not None:
@@ -103,7 +134,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
         if event:
             log.events.append((t, event))
         if scenario.done():
-            log.stop("targets_reached", "all targets reached")
+            log.stop("targets_reached", "all goals reached")
             break
         if abs(x[3]) > half_face:  # e.g. a push or the scripted perturbation moved it off
             _left_face(log, x, t)
@@ -112,10 +143,12 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
         if not np.all(np.isfinite(x_meas)):
             log.stop("measurement_non_finite", f"measured state is not finite: {_fmt(x_meas)}", t)
             break
+        t_nom = time.perf_counter()
         Xs, Us = scenario.nominal(t, x_meas, N, h)
         t0 = time.perf_counter()
         res = controller.control(x_meas, Xs, Us)
         tick_s = time.perf_counter() - t0
+        nominal_s = t0 - t_nom
         u_cmd = np.asarray(res.u, float)
         if u_cmd.shape != (2,) or not np.all(np.isfinite(u_cmd)):
             log.stop("input_non_finite", f"controller returned a non-finite input: {u_cmd.tolist()}", t)
@@ -125,7 +158,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
         log.ticks.append(Tick(t, x.copy(), u.copy(), res.family or "fallback", step.mode, tick_s,
                               res.costs, res.fallback,
                               None if dist is None else np.array(x_meas, float),
-                              None if dist is None else u_cmd.copy()))
+                              None if dist is None else u_cmd.copy(), nominal_s))
         x = step.x
         if progress:
             progress(k + 1, n_ticks, t + h, x)
@@ -160,7 +193,30 @@ def _counts(values) -> dict:
     return dict(sorted(out.items()))
 
 
-def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=0.002, settle_theta_deg=2.0) -> dict:
+# The line scenario's success rule (``summarize``; drawn in errors.png by ``plots``).
+SETTLE_Y_M, SETTLE_THETA_DEG = 0.002, 2.0  # settled: within this band from some time on
+FINAL_Y_M, FINAL_THETA_DEG = 0.001, 1.0  # success: the final error within this band
+
+
+def line_success_rule(settle_y=SETTLE_Y_M, settle_theta_deg=SETTLE_THETA_DEG) -> str:
+    return (f"the perturbation happened and the slider settled after it (|y| < {settle_y * 1e3:g} mm and "
+            f"|theta| < {settle_theta_deg:g} deg from some time on to the end), the final error is "
+            f"|y| < {FINAL_Y_M * 1e3:g} mm and |theta| < {FINAL_THETA_DEG:g} deg, the contact stayed on the face "
+            f"and the run lasted its full duration")
+
+
+def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M,
+              settle_theta_deg=SETTLE_THETA_DEG) -> dict:
+    """The metrics of a run as a JSON-ready dict (what ``run`` writes to summary.json).
+
+    log: the ``RunLog`` of ``run_closed_loop``; scenario: the scenario it ran; mode, solver:
+    labels.  Common keys: stop_reason / stop_code, contact_lost, ticks, time_s (simulated, s),
+    tick_ms (controller time per tick: median, p95, max, ms), family_counts,
+    plant_mode_counts, fallbacks, events, max_abs_p_y_m, success.  Line: final_error
+    (x m, y m, theta_deg against the reference [v t, 0, 0, 0]), perturbed_at_s,
+    settle_time_s (after the perturbation; None if it never settled or never happened),
+    success_rule (in words) and success_unmet (the parts of the rule that failed).
+    """
     xs = np.array([k.x for k in log.ticks] + [log.final_state])
     ts = np.array([k.t for k in log.ticks] + [log.final_t])
     s = {
@@ -192,18 +248,100 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=0.002, set
                 settle = float(ts[first] - scenario.perturbed_at)
         s["perturbed_at_s"] = scenario.perturbed_at
         s["settle_time_s"] = settle
-        s["success"] = bool(not log.contact_lost and settle is not None and abs(err[1]) < 1e-3
-                            and abs(math.degrees(err[2])) < 1.0 and log.stop_code == "duration")
+        unmet = []
+        if scenario.perturbed_at is None:
+            unmet.append(f"the perturbation never happened (the slider never reached x = "
+                         f"{scenario.perturb_at_x:g} m)")
+        elif settle is None:
+            unmet.append("the slider did not settle after the perturbation")
+        if not abs(err[1]) < FINAL_Y_M:
+            unmet.append(f"final |y| = {abs(err[1]) * 1e3:.3g} mm, not < {FINAL_Y_M * 1e3:g} mm")
+        if not abs(math.degrees(err[2])) < FINAL_THETA_DEG:
+            unmet.append(f"final |theta| = {abs(math.degrees(err[2])):.3g} deg, not < {FINAL_THETA_DEG:g} deg")
+        if log.contact_lost:
+            unmet.append("the contact left the face")
+        elif log.stop_code != "duration":
+            unmet.append(f"the run stopped early ({log.stop_reason})")
+        s["success_rule"] = line_success_rule(settle_y, settle_theta_deg)
+        s["success_unmet"] = unmet
+        s["success"] = not unmet
+    elif scenario.name == "track":  # a user's reference: errors against it, lag, clearance (track.py)
+        from .track import track_summary
+
+        s.update(track_summary(log, scenario))
     else:
-        s["targets"] = [list(t) for t in scenario.targets]
-        s["targets_reached"] = len(scenario.reached)
-        s["targets_reached_at_s"] = [round(t, 4) for t in scenario.reached]
-        s["perturbed_at_s"] = scenario.perturbed_at
-        done = len(scenario.reached) == len(scenario.targets)
-        s["completion_time_s"] = round(scenario.reached[-1], 4) if done else None
-        # distance from where the run ended to the target it was heading for (or the last one)
-        goal = scenario.targets[min(len(scenario.reached), len(scenario.targets) - 1)]
-        s["final_distance_m"] = float(math.dist(log.final_state[:2], goal)) if np.all(
-            np.isfinite(log.final_state[:2])) else None
-        s["success"] = bool(not log.contact_lost and len(scenario.reached) == len(scenario.targets))
+        s.update(goal_summary(log, scenario))
     return s
+
+
+def goal_summary(log: RunLog, scenario) -> dict:
+    """The targets / poses part of the summary: each goal, the planning, the rest error."""
+    goals = scenario.goals
+    rows = []
+    for i, g in enumerate(goals):
+        rec = scenario.goal_log[i]
+        row = {"goal": [g.xy[0], g.xy[1]] + ([] if g.theta is None else [math.degrees(g.theta)]),
+               "reached": rec is not None, "t_s": None if rec is None else round(rec[0], 4),
+               "position_error_m": None if rec is None else rec[1]}
+        if g.theta is not None:
+            row["angle_error_deg"] = None if rec is None else rec[2]
+        rows.append(row)
+    n_done = len(scenario.reached)
+    out = {"reference": scenario.reference, "goals": rows, "goals_reached": n_done,
+           "tolerance_m": scenario.tolerance, "perturbed_at_s": scenario.perturbed_at,
+           "completion_time_s": round(scenario.reached[-1], 4) if n_done == len(goals) else None}
+    if scenario.name == "targets":
+        out["targets"] = [list(t) for t in scenario.targets]
+        out["targets_reached"] = n_done
+        out["targets_reached_at_s"] = [round(t, 4) for t in scenario.reached]
+    else:
+        out["poses"] = [list(p) for p in scenario.poses]
+        out["angle_tolerance_deg"] = scenario.angle_tolerance_deg
+    # where the run ended, against the goal it was heading for (the last one when all were reached)
+    i = min(n_done, len(goals) - 1)
+    xf = log.final_state
+    if xf is not None and np.all(np.isfinite(xf[:3])):
+        pos, ang = scenario._goal_error(xf, i)
+        out["final_distance_m"] = float(pos)
+        out["final_error"] = {"goal": i + 1, "position_m": float(pos), "angle_deg": ang,
+                              "at_rest": bool(n_done == len(goals))}
+    else:
+        out["final_distance_m"], out["final_error"] = None, None
+    out.update(planning_summary(log, scenario))
+    if getattr(scenario, "obstacles", ()):  # the smallest clearance reached; a hit is a failure (obstacles.py)
+        from .obstacles import clearance_summary
+
+        xs = np.array([k.x for k in log.ticks] + [log.final_state]).reshape(-1, 4)
+        out.update(clearance_summary(xs[np.all(np.isfinite(xs[:, :3]), axis=1)], scenario,
+                                     scenario.plans[0][1] if scenario.plans else None))
+    out["success"] = bool(not log.contact_lost and n_done == len(goals) and not out.get("collided"))
+    return out
+
+
+def _mm_stats(values_m) -> dict:
+    v = np.asarray(values_m, float) * 1e3
+    if v.size == 0:
+        return {"median": None, "p95": None, "max": None}
+    return {"median": float(np.median(v)), "p95": float(np.percentile(v, 95)), "max": float(v.max())}
+
+
+def planning_summary(log: RunLog, scenario) -> dict:
+    """Planning times (the initial plan before the run, each replan inside a tick) and the
+    tick time with the nominal's preparation included, against the period."""
+    if getattr(scenario, "reference", None) != "path":
+        return {"replans": 0}
+    re_ms = np.array([p[1] for p in scenario.replans]) * 1e3
+    whole = log.array("tick_s") + log.array("nominal_s") if log.ticks else np.zeros(0)
+    h = log.ticks[1].t - log.ticks[0].t if len(log.ticks) > 1 else None
+    return {
+        "replans": len(scenario.replans),
+        "replan_events": [{"t_s": round(t, 4), "plan_ms": round(d * 1e3, 3), "why": why}
+                          for t, d, why in scenario.replans],
+        "planning_ms": {"initial": None if scenario.initial_plan_s is None else scenario.initial_plan_s * 1e3,
+                        "replan_median": float(np.median(re_ms)) if re_ms.size else None,
+                        "replan_max": float(re_ms.max()) if re_ms.size else None},
+        "tick_with_nominal_ms": _percentiles(whole),
+        # distance of the slider from the nominal point it was tracking, every tick (after replans)
+        "tracking_error_mm": _mm_stats([d[1] for d in getattr(scenario, "deviations", [])]),
+        "ticks_over_period": None if h is None else int(np.sum(whole > h)),
+    }

@@ -4,15 +4,17 @@ Many closed-loop runs of one scenario, each under its own sampled conditions: th
 scripted perturbation, the initial offset, a plant that differs from the controller's
 model (mu_p, mu_g, c), and the disturbances of ``disturbances.py`` (measurement noise,
 actuation delay, random pushes).  Runs execute in parallel worker processes (each builds
-its own controller and plant); the result is one CSV row per run (runs.csv), an
-aggregate (aggregate.json) and a figure (sweep.png).  Everything is reproducible from
+its own controller and plant), local or on a Dask cluster (``sweep_engines.py``); the
+result is one CSV row per run (runs.csv, appended as runs finish, so --resume can continue
+a killed sweep; design.json holds what fixes the rows), an aggregate computed from
+runs.csv (aggregate.json) and a figure (sweep.png).  Everything is reproducible from
 --seed: run i's conditions and disturbance seed come from SeedSequence(seed) child i,
 whatever the number of workers or the order they finish in.
 
 Conditions (each factor is drawn uniformly from its range, or, with --design grid,
 takes --levels evenly spaced values and the runs are the full factorial):
   * perturbation: each component in [-max, max] (--perturb-max X Y THETA_DEG P_Y); line:
-    at x = perturb_at_x as in the paper; targets: at a time drawn from --perturb-window.
+    at x = perturb_at_x as in the paper; targets, poses: at a time drawn from --perturb-window.
   * initial offset x0: each component in [-max, max] (--x0-max).
   * mismatch: the plant's mu_p, mu_g, c are its configured value times (1 + f), f in
     [-F, F] (--mu-p-mismatch, --mu-g-mismatch, --c-mismatch); the controller keeps [model].
@@ -21,11 +23,14 @@ takes --levels evenly spaced values and the runs are the full factorial):
   * targets: unless --fixed-targets, a random set of --n-targets targets "in reach": the
     first 0.15-0.30 m from the start at a bearing within +-30 deg of the slider's heading,
     each next one 0.08-0.22 m from the previous at a turn within +-150 deg of the previous
-    leg's direction (with the nominal plant, FOM reached 40 of 40 such sets in probes).
+    leg's direction; poses: the same points, each with a heading uniform in +-180 deg.
+    The reference (planned path or the paper's straight line) and the tolerances are base
+    settings: --reference paper, --set scenario.tolerance=0.01.
 
 A run succeeds as in ``simulate.summarize``: line, the slider settles after the
 perturbation (|y| < 2 mm, |theta| < 2 deg to the end) and ends within 1 mm / 1 deg of the
-reference without losing contact; targets, every target is reached.
+reference without losing contact; targets and poses, every goal is reached (the row's
+failed_goal says which was not, and what happened).
 """
 from __future__ import annotations
 
@@ -34,7 +39,7 @@ import csv
 import itertools
 import json
 import math
-import multiprocessing as mp
+import os
 import sys
 import time
 from pathlib import Path
@@ -42,6 +47,8 @@ from pathlib import Path
 import numpy as np
 
 from . import config as config_mod
+from . import user_input
+from . import sweep_engines
 from .progress import ProgressBar
 from .scenarios import SCENARIOS
 
@@ -51,11 +58,14 @@ examples:
   python -m pushslider_cg.sweep --scenario targets --runs 200 --workers 2 --seed 1
   python -m pushslider_cg.sweep --design grid --levels 5 --perturb-max 0 0.01 15 0 --mu-p-mismatch 0.5
   python -m pushslider_cg.sweep --noise-std 0 0.001 1 0 --delay-ticks 2 --pushes-rate-hz 0.3 --runs 100
+  python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tcp://HOST:8786 --out runs/big
+  python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tcp://HOST:8786 --out runs/big --resume
 """
 
 DEFAULT_PERTURB_MAX = (0.0, 0.02, 30.0, 0.01)
 NOMINAL_VECTOR_NAMES = ("x", "y", "theta_deg", "p_y")
 MISMATCH_KEYS = (("mu_p", "mu_p_mismatch"), ("mu_g", "mu_g_mismatch"), ("c", "c_mismatch"))
+GOAL_SCENARIOS = ("targets", "poses")  # goal lists drawn per run
 
 
 # ----------------------------------------------------------------------------
@@ -72,9 +82,19 @@ def build_parser() -> argparse.ArgumentParser:
                     help="number of runs of the random design (default 200; a grid has levels^factors x repeats)")
     ap.add_argument("--levels", type=int, default=3, help="grid: values per varied factor (default 3)")
     ap.add_argument("--repeats", type=int, default=1, help="grid: runs per grid point, with different seeds")
-    ap.add_argument("--workers", type=int, default=2, help="worker processes (default 2; 1 runs in this process)")
+    ap.add_argument("--workers", type=int, default=2,
+                    help="worker processes (default 2; with --engine processes 1 runs in this process)")
+    ap.add_argument("--engine", default="processes",
+                    help="processes (default: local worker processes) or dask (pip install 'pushslider_cg[dask]')")
+    ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                    help="dask: submit to the running Dask scheduler at ADDRESS (tcp://host:port) instead of "
+                         "starting a LocalCluster of --workers processes")
+    ap.add_argument("--resume", action="store_true",
+                    help="continue the sweep in --out: same design (checked against design.json), "
+                         "only the runs missing from runs.csv")
     ap.add_argument("--seed", type=int, default=0, help="master seed (default 0)")
-    ap.add_argument("--out", type=Path, default=None, help="output folder (default runs/sweep-<scenario>)")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="output folder (default runs/sweep-<scenario>-<solver>, e.g. runs/sweep-line-osqp)")
     ap.add_argument("--perturb-max", default=DEFAULT_PERTURB_MAX, **v4,
                     help="perturbation range, each component in [-max, max] (default 0 0.02 30 0.01)")
     ap.add_argument("--perturb-window", nargs=2, type=float, default=(1.0, 8.0), metavar=("T0", "T1"),
@@ -93,12 +113,15 @@ def build_parser() -> argparse.ArgumentParser:
                     help="push range, each component in [-max, max] (default 0 0.005 5 0)")
     ap.add_argument("--fixed-targets", action="store_true",
                     help="targets: keep the configured targets instead of a random set per run")
-    ap.add_argument("--n-targets", type=int, default=3, help="targets: targets per random set (default 3)")
+    ap.add_argument("--n-targets", type=int, default=3, help="targets, poses: goals per random set (default 3)")
+    ap.add_argument("--reference", default=None,
+                    help="targets, poses: path (default: the planned nominal) or paper (straight to the goal); "
+                         "the same as --set scenario.reference=...")
     ap.add_argument("--config", type=Path, default=None, help="TOML base configuration (as for pushslider_cg.run)")
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="override one base setting (repeatable)")
     ap.add_argument("--solver", default=None, help="QP solver: osqp (default) or clarabel")
-    ap.add_argument("--no-plot", action="store_true", help="skip sweep.png")
+    ap.add_argument("--no-plots", "--no-plot", dest="no_plot", action="store_true", help="skip sweep.png")
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     return ap
 
@@ -179,9 +202,13 @@ def make_conditions(a) -> list[dict]:
             c[name] = [round(pt.get(f"{name}_{comp}", 0.0), 9) for comp in NOMINAL_VECTOR_NAMES]
         for _, opt in MISMATCH_KEYS:
             c[opt] = round(pt.get(opt, 0.0), 9)
-        if a.scenario == "targets":
+        if a.scenario in GOAL_SCENARIOS:
             c["perturb_at_s"] = round(float(rng.uniform(*a.perturb_window)), 4)
             c["targets"] = None if a.fixed_targets else random_targets(rng, a.n_targets)
+            if a.scenario == "poses" and c["targets"] is not None:  # each with a random heading
+                c["targets"] = [[x, y, round(float(rng.uniform(-180.0, 180.0)), 1)] for x, y in c["targets"]]
+        elif a.scenario == "track":  # the perturbation at a random time of the reference (track.py)
+            c["perturb_at_s"] = round(float(rng.uniform(*a.perturb_window)), 4)
         conds.append(c)
     return conds
 
@@ -189,9 +216,13 @@ def make_conditions(a) -> list[dict]:
 def run_config(base: dict, scenario: str, cond: dict, a_disturbance: dict) -> config_mod.RunConfig:
     """The validated RunConfig of one run: the base sections with the run's conditions."""
     sec = {k: dict(v) for k, v in base.items()}
-    if scenario == "targets":
+    if scenario in GOAL_SCENARIOS:
         if cond.get("targets") is not None:
-            sec["scenario"]["targets"] = cond["targets"]
+            sec["scenario"][scenario] = cond["targets"]  # the goal list: "targets" or "poses"
+        if any(cond["perturb"]):
+            sec["scenario"]["perturbation"] = cond["perturb"]
+            sec["scenario"]["perturb_at_s"] = cond["perturb_at_s"]
+    elif scenario == "track":
         if any(cond["perturb"]):
             sec["scenario"]["perturbation"] = cond["perturb"]
             sec["scenario"]["perturb_at_s"] = cond["perturb_at_s"]
@@ -222,17 +253,33 @@ ROW_FIELDS = (
     "targets", "success", "stop_code", "stop_reason", "contact_lost", "time_s", "settle_time_s",
     "final_error_x_mm", "final_error_y_mm", "final_error_theta_deg", "targets_reached", "n_targets",
     "completion_time_s", "final_distance_mm", "max_abs_p_y_mm", "fallbacks", "family_failures",
-    "pushes_applied", "tick_ms_median", "tick_ms_max", "wall_s", "error")
-TIMING_FIELDS = ("tick_ms_median", "tick_ms_max", "wall_s")  # the only columns that vary between reruns
+    "pushes_applied", "reference", "goal_errors_mm", "replans", "failed_goal", "tick_ms_median", "tick_ms_max",
+    "plan_ms", "replan_ms_max", "tick_nominal_ms_max", "ticks_over_period", "wall_s", "error",
+    "track_rms_mm", "track_max_mm", "track_heading_max_deg", "track_lag_ms", "min_clearance_mm")
+TIMING_FIELDS = ("tick_ms_median", "tick_ms_max", "plan_ms", "replan_ms_max", "tick_nominal_ms_max",
+                 "ticks_over_period", "wall_s")  # the only columns that vary between reruns
+
+
+def condition_row(cond: dict) -> dict:
+    """The columns of a row that the run's conditions alone fix."""
+    row = {f"perturb_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["perturb"])}
+    row.update({f"x0_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["x0"])})
+    row.update(run=cond["run"], seed=cond["seed"], perturb_at_s=cond.get("perturb_at_s"),
+               **{opt: cond[opt] for _, opt in MISMATCH_KEYS})
+    return row
+
+
+def error_row(task, message: str) -> dict:
+    """The row of a run that gave no result: it raised, or the workers running it kept dying."""
+    row = condition_row(task[2])
+    row.update(success=False, stop_code="error", stop_reason=message, error=message)
+    return row
 
 
 def run_one(task) -> dict:
     """Run one closed loop and return its CSV row; never raises (an error is a row)."""
     base, scenario, cond, dist = task
-    row = {f"perturb_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["perturb"])}
-    row.update({f"x0_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["x0"])})
-    row.update(run=cond["run"], seed=cond["seed"], perturb_at_s=cond.get("perturb_at_s"),
-               **{opt: cond[opt] for _, opt in MISMATCH_KEYS})
+    row = condition_row(cond)
     t0 = time.perf_counter()
     try:
         from .fom import FOMController
@@ -256,14 +303,29 @@ def run_one(task) -> dict:
                pushes_applied=s.get("disturbance", {}).get("pushes_applied", 0),
                tick_ms_median=s["tick_ms"]["median"], tick_ms_max=s["tick_ms"]["max"],
                wall_s=round(time.perf_counter() - t0, 3), error="")
-    if scenario == "line":
+    if s.get("min_clearance_m") is not None:  # obstacles (obstacles.py)
+        row.update(min_clearance_mm=_mm(s["min_clearance_m"]))
+    if scenario == "track":  # errors against the reference after the first 2 s (track.py)
+        e = s["error_vs_reference"]
+        row.update(track_rms_mm=_mm(e["rms_m"]), track_max_mm=_mm(e["max_m"]),
+                   track_heading_max_deg=e["max_heading_deg"], final_distance_mm=_mm(e["max_m"]),
+                   track_lag_ms=None if s["time_lag_s"]["median_s"] is None else s["time_lag_s"]["median_s"] * 1e3,
+                   plan_ms=s["plan"]["solve_ms"], failed_goal="; ".join(s["success_unmet"]))
+    elif scenario == "line":
         e = s["final_error"]
         row.update(settle_time_s=s["settle_time_s"], final_error_x_mm=_mm(e["x"]), final_error_y_mm=_mm(e["y"]),
                    final_error_theta_deg=e["theta_deg"] if math.isfinite(e["theta_deg"]) else None)
     else:
-        row.update(targets=json.dumps(s["targets"]), targets_reached=s["targets_reached"],
-                   n_targets=len(s["targets"]), completion_time_s=s["completion_time_s"],
-                   final_distance_mm=_mm(s["final_distance_m"]))
+        goals = [g["goal"] for g in s["goals"]]
+        row.update(targets=json.dumps(goals), targets_reached=s["goals_reached"],
+                   n_targets=len(goals), completion_time_s=s["completion_time_s"],
+                   final_distance_mm=_mm(s["final_distance_m"]), reference=s["reference"], replans=s["replans"],
+                   goal_errors_mm=json.dumps([None if g["position_error_m"] is None else round(g["position_error_m"] * 1e3, 3)
+                                              for g in s["goals"]]),
+                   failed_goal=failure_story(s))
+        if s["reference"] == "path":
+            row.update(plan_ms=s["planning_ms"]["initial"], replan_ms_max=s["planning_ms"]["replan_max"],
+                       tick_nominal_ms_max=s["tick_with_nominal_ms"]["max"], ticks_over_period=s["ticks_over_period"])
     return row
 
 
@@ -271,46 +333,87 @@ def _mm(v):
     return None if v is None or not math.isfinite(v) else v * 1e3
 
 
+def failure_story(s: dict) -> str:
+    """Which goal a failed targets / poses run missed, and what happened ("" on success)."""
+    if s["success"]:
+        return ""
+    missed = next((i for i, g in enumerate(s["goals"]) if not g["reached"]), None)
+    if missed is None:
+        return f"all goals reached, but {s['stop_reason']}"
+    fe = s.get("final_error") or {}
+    what = f"goal {missed + 1} {s['goals'][missed]['goal']} not reached ({s['stop_reason']}"
+    if fe.get("position_m") is not None:
+        what += f"; ended {fe['position_m'] * 1e3:.1f} mm from goal {fe['goal']}"
+        if fe.get("angle_deg") is not None:
+            what += f", {fe['angle_deg']:.1f} deg"
+    if s.get("replans"):
+        what += f"; {s['replans']} replans"
+    return what + ")"
+
+
 # ----------------------------------------------------------------------------
 # running many
 # ----------------------------------------------------------------------------
 class Progress(ProgressBar):
-    """Sweep progress: finished runs, successes, elapsed time and ETA."""
+    """Sweep progress: runs done of the total, failures so far, elapsed time and ETA."""
 
-    def __init__(self, label: str, n: int, enabled: bool = True, stream=None):
+    def __init__(self, label: str, n: int, enabled: bool = True, stream=None, done: int = 0, failed: int = 0):
         super().__init__(label, enabled, stream, every_s=0.1)
-        self.n, self.done, self.ok = n, 0, 0
+        self.n, self.done, self.failed, self.errors = n, done, failed, 0
+        self._done_before = done  # runs found by --resume: not part of this session's rate
 
     def update(self, row: dict) -> None:
         self.done += 1
-        self.ok += bool(row.get("success"))
-        eta = self.elapsed / self.done * (self.n - self.done)
-        self.draw(self.done, self.n, f"{self.done}/{self.n} runs, {self.ok} succeeded  "
+        self.failed += not row.get("success")
+        self.errors += bool(row.get("error"))
+        eta = self.elapsed / (self.done - self._done_before) * (self.n - self.done)
+        errors = f" ({self.errors} errors)" if self.errors else ""
+        self.draw(self.done, self.n, f"{self.done}/{self.n} runs, {self.failed} failed{errors}  "
                                      f"({self.elapsed:.0f} s, ETA {eta:.0f} s) ")
 
 
-def run_all(tasks: list, workers: int, progress: Progress | None = None) -> list[dict]:
-    """Rows of every task, in task order; workers > 1 uses spawned worker processes."""
-    rows = []
-    if workers == 1 or len(tasks) == 1:
-        for t in tasks:
-            rows.append(run_one(t))
-            progress and progress.update(rows[-1])
-    else:
-        ctx = mp.get_context("spawn")  # a clean interpreter: nothing heavy is inherited or pickled
-        with ctx.Pool(min(workers, len(tasks))) as pool:
-            for row in pool.imap_unordered(run_one, tasks, chunksize=1):
-                rows.append(row)
-                progress and progress.update(row)
-    return sorted(rows, key=lambda r: r["run"])
+def run_all(tasks, engine, sink, progress: Progress | None = None) -> int:
+    """Run every task on the engine (``sweep_engines``); each row goes to ``sink(row)`` the
+    moment its run finishes, in finish order.  Returns the number of rows."""
+    n = 0
+    for row in engine.imap_unordered(run_one, tasks, error_row):
+        sink(row)
+        n += 1
+        progress and progress.update(row)
+    return n
 
 
-def write_rows(path: Path, rows: list[dict]) -> None:
-    with path.open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=ROW_FIELDS)
-        w.writeheader()
+class RowWriter:
+    """runs.csv written as runs finish, one flushed line per row: a killed sweep keeps every
+    finished run.  ``append`` continues an existing file (--resume)."""
+
+    def __init__(self, path: Path, append: bool = False):
+        fresh = not append or not path.exists() or path.stat().st_size == 0
+        self.file = path.open("w" if fresh else "a", newline="")
+        self.writer = csv.DictWriter(self.file, fieldnames=ROW_FIELDS)
+        if fresh:
+            self.writer.writeheader()
+            self.file.flush()
+
+    def write(self, row: dict) -> None:
+        self.writer.writerow({k: _cell(row.get(k)) for k in ROW_FIELDS})
+        self.file.flush()
+
+    def close(self) -> None:
+        self.file.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+        return False
+
+
+def write_rows(path: Path, rows) -> None:
+    with RowWriter(path) as w:
         for r in rows:
-            w.writerow({k: _cell(r.get(k)) for k in ROW_FIELDS})
+            w.write(r)
 
 
 def _cell(v):
@@ -320,7 +423,99 @@ def _cell(v):
         return f"{v:.6g}"
     if isinstance(v, list):
         return json.dumps(v)
+    if isinstance(v, str):  # one row, one line: a resumed runs.csv is cut at its last complete line
+        return v.replace("\r", " ").replace("\n", " ")
     return v
+
+
+def _value(text: str):
+    """A runs.csv cell back as the value it was written from (floats at 6 significant digits)."""
+    if text == "":
+        return None
+    if text in ("True", "False"):
+        return text == "True"
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def read_rows(path: Path) -> list[dict]:
+    """The rows of runs.csv, typed, for the aggregate and the figure."""
+    with path.open(newline="") as f:
+        return [{k: _value(v) for k, v in r.items()} for r in csv.DictReader(f)]
+
+
+def drop_partial_line(path: Path) -> None:
+    """Cut runs.csv after its last complete line (a sweep killed while writing a row)."""
+    with path.open("r+b") as f:
+        end = f.seek(0, 2)
+        pos = end
+        while pos > 0:
+            start = max(0, pos - 65536)
+            f.seek(start)
+            chunk = f.read(pos - start)
+            i = chunk.rfind(b"\n")
+            if i >= 0:
+                pos = start + i + 1
+                break
+            pos = start
+        if pos < end:
+            f.truncate(pos)
+
+
+def finished_runs(path: Path, n_runs: int) -> tuple[set, int]:
+    """Run ids already in runs.csv and how many of them failed (--resume); ValueError when the
+    file is not rows of this sweep."""
+    if not path.exists():
+        return set(), 0
+    drop_partial_line(path)
+    done, failed = set(), 0
+    with path.open(newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if header is None:
+            return done, failed
+        if header != list(ROW_FIELDS):
+            raise ValueError(f"--resume: {path} has other columns than this version writes; "
+                             f"start the sweep in a new --out folder")
+        ok_col = ROW_FIELDS.index("success")
+        for rec in reader:
+            if len(rec) != len(ROW_FIELDS) or not rec[0].isdigit() or int(rec[0]) >= n_runs:
+                raise ValueError(f"--resume: line {reader.line_num} of {path} is not a row of this sweep "
+                                 f"({n_runs} runs): {','.join(rec)[:60]!r}")
+            if int(rec[0]) not in done:
+                done.add(int(rec[0]))
+                failed += rec[ok_col] != "True"
+    return done, failed
+
+
+def sort_rows(path: Path) -> None:
+    """Rewrite runs.csv in run order (rows arrive in finish order), one row per run id; it
+    holds only each row's offset, not the rows."""
+    index: dict[int, tuple[int, int]] = {}
+    rows = 0
+    with path.open("rb") as f:
+        header = f.readline()
+        while True:
+            offset, line = f.tell(), f.readline()
+            if not line:
+                break
+            rows += 1
+            index.setdefault(int(line.split(b",", 1)[0]), (offset, len(line)))
+        order = sorted(index)
+        if rows == len(index) and order == list(index):
+            return
+        tmp = path.with_name(path.name + ".tmp")
+        with tmp.open("wb") as g:
+            g.write(header)
+            for run in order:
+                offset, size = index[run]
+                f.seek(offset)
+                g.write(f.read(size))
+    os.replace(tmp, path)
 
 
 # ----------------------------------------------------------------------------
@@ -360,7 +555,8 @@ def _bins(rows, key: str, half: float, n_bins: int = 6) -> list:
 
 FAILURE_FIELDS = ("run", "perturb_y", "perturb_theta_deg", "perturb_p_y", "perturb_at_s", "mu_p_mismatch",
                   "stop_code", "stop_reason", "settle_time_s", "final_error_y_mm", "final_error_theta_deg",
-                  "targets_reached", "final_distance_mm", "max_abs_p_y_mm", "fallbacks", "targets", "error")
+                  "targets_reached", "final_distance_mm", "max_abs_p_y_mm", "fallbacks", "targets", "goal_errors_mm",
+                  "replans", "failed_goal", "error")
 
 
 def aggregate(rows: list[dict], scenario: str, options: dict) -> dict:
@@ -385,12 +581,33 @@ def aggregate(rows: list[dict], scenario: str, options: dict) -> dict:
             "abs_theta_deg": {"successful": _pct(abs(r["final_error_theta_deg"]) for r in ok),
                               "all": _pct(_abs(r.get("final_error_theta_deg")) for r in rows)},
         }
+    elif scenario == "track":
+        agg["track"] = {"rms_mm": _pct(r.get("track_rms_mm") for r in rows),
+                        "max_mm": _pct(r.get("track_max_mm") for r in rows),
+                        "heading_max_deg": _pct(r.get("track_heading_max_deg") for r in rows),
+                        "lag_ms": _pct(_abs(r.get("track_lag_ms")) for r in rows),
+                        "min_clearance_mm": _pct(r.get("min_clearance_mm") for r in rows),
+                        "plan_ms": _pct(r.get("plan_ms") for r in rows)}
+        agg["final_distance_mm"] = {"all": _pct(r.get("track_max_mm") for r in rows)}
     else:
         agg["completion_time_s"] = {"successful": _pct(r["completion_time_s"] for r in ok)}
         agg["final_distance_mm"] = {"successful": _pct(r["final_distance_mm"] for r in ok),
                                     "all": _pct(r.get("final_distance_mm") for r in rows)}
         agg["targets_reached"] = dict(sorted(_count(r.get("targets_reached") for r in rows).items(),
                                              key=lambda kv: (kv[0] is None, kv[0] or 0)))
+        planned = [r for r in rows if r.get("reference") == "path"]
+        if planned:
+            agg["planning"] = {
+                "replans": sum(int(r.get("replans") or 0) for r in planned),
+                "runs_with_replans": sum(bool(r.get("replans")) for r in planned),
+                "plan_ms": _pct(r.get("plan_ms") for r in planned),
+                "replan_ms_max": _pct(r.get("replan_ms_max") for r in planned),
+                "tick_with_nominal_ms_max": _pct(r.get("tick_nominal_ms_max") for r in planned),
+                "ticks_over_period": sum(int(r.get("ticks_over_period") or 0) for r in planned)}
+    if any(r.get("min_clearance_mm") is not None for r in rows):  # obstacles: the smallest clearance of each run
+        clear = [r["min_clearance_mm"] for r in rows if r.get("min_clearance_mm") is not None]
+        agg["min_clearance_mm"] = {**_pct(clear), "min": min(clear)}
+        agg["collisions"] = sum(c <= 0 for c in clear)
     agg["by_mu_p_mismatch"] = _bins(rows, "mu_p_mismatch", options.get("mu_p_mismatch", 0.0))
     agg["failures"] = [{k: r.get(k) for k in FAILURE_FIELDS if r.get(k) not in (None, "")}
                        for r in rows if not r["success"]][:40]
@@ -504,7 +721,12 @@ def main(argv=None) -> int:
     a = build_parser().parse_args(argv)
     try:
         _check_options(a)
-        base_cfg = config_mod.load(a.config, a.overrides, scenario=a.scenario, mode="fom", solver=a.solver)
+        overrides = list(a.overrides)
+        if a.reference is not None:
+            if a.scenario not in GOAL_SCENARIOS:
+                raise ValueError(f"--reference applies to the scenarios {list(GOAL_SCENARIOS)}, not {a.scenario!r}")
+            overrides.append(f'scenario.reference="{a.reference}"')
+        base_cfg = config_mod.load(a.config, overrides, scenario=a.scenario, mode="fom", solver=a.solver)
         base = {s: dict(getattr(base_cfg, s)) for s in config_mod.SECTIONS if s != "miqp"}
         dist = {}
         if any(a.noise_std):
@@ -516,40 +738,129 @@ def main(argv=None) -> int:
         conds = make_conditions(a)
         for c in conds:  # every run's configuration is valid before any runs
             run_config(base, a.scenario, c, dist)
+        out = a.out or Path("runs") / f"sweep-{a.scenario}-{base_cfg.mpc_settings().solver}"
+        options = {"design": a.design, "runs": len(conds), "seed": a.seed, "workers": a.workers,
+                   "perturb_max": list(a.perturb_max), "x0_max": list(a.x0_max),
+                   "mu_p_mismatch": a.mu_p_mismatch, "mu_g_mismatch": a.mu_g_mismatch, "c_mismatch": a.c_mismatch,
+                   "disturbance": dist, "base_config": base_cfg.resolved()}
+        if a.design == "grid":
+            options.update(levels=a.levels, repeats=a.repeats)
+        if a.scenario in GOAL_SCENARIOS:
+            options.update(perturb_window_s=list(a.perturb_window),
+                           targets="fixed" if a.fixed_targets else f"random sets of {a.n_targets} in reach"
+                           + (", random headings" if a.scenario == "poses" else ""))
+        design = design_of(a.scenario, options)
+        done, failed = resume_state(out, design, len(conds)) if a.resume else (set(), 0)
+        todo = [c for c in conds if c["run"] not in done]
+        engine = sweep_engines.make_engine(a.engine, min(a.workers, max(1, len(todo))), a.scheduler)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    out = a.out or Path("runs") / f"sweep-{a.scenario}"
-    out.mkdir(parents=True, exist_ok=True)
-    options = {"design": a.design, "runs": len(conds), "seed": a.seed, "workers": a.workers,
-               "perturb_max": list(a.perturb_max), "x0_max": list(a.x0_max),
-               "mu_p_mismatch": a.mu_p_mismatch, "mu_g_mismatch": a.mu_g_mismatch, "c_mismatch": a.c_mismatch,
-               "disturbance": dist, "base_config": base_cfg.resolved()}
-    if a.design == "grid":
-        options.update(levels=a.levels, repeats=a.repeats)
-    if a.scenario == "targets":
-        options.update(perturb_window_s=list(a.perturb_window),
-                       targets="fixed" if a.fixed_targets else f"random sets of {a.n_targets} in reach")
-    print(f"{a.scenario} sweep: {len(conds)} runs on {min(a.workers, len(conds))} worker(s), seed {a.seed}; "
-          f"writing to {out}/", file=sys.stderr)
-    progress = Progress(f"sweep/{a.scenario}", len(conds), enabled=not a.quiet)
+    try:
+        user_input.check_output_dir(out, "--out")
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    plots = not a.no_plot and user_input.have_matplotlib()
+    if not a.resume:
+        (out / "design.json").write_text(json.dumps(design, indent=2) + "\n")
+    options["engine"] = a.engine
+    again = f" ({len(done)} already in runs.csv)" if a.resume else ""
+    print(f"{a.scenario} sweep: {len(conds)} runs{again}, seed {a.seed}; writing to {out}/", file=sys.stderr)
     t0 = time.perf_counter()
-    rows = run_all([(base, a.scenario, c, dist) for c in conds], a.workers, progress)
-    progress.close()
+    if todo:
+        status = execute(engine, [(base, a.scenario, c, dist) for c in todo], out / "runs.csv", a.resume,
+                         Progress(f"sweep/{a.scenario}", len(conds), enabled=not a.quiet, done=len(done),
+                                  failed=failed))
+        if status:
+            return status
+    sort_rows(out / "runs.csv")
+    rows = read_rows(out / "runs.csv")
     agg = aggregate(rows, a.scenario, options)
     agg["wall_s"] = round(time.perf_counter() - t0, 2)
-    write_rows(out / "runs.csv", rows)
     (out / "aggregate.json").write_text(json.dumps(agg, indent=2) + "\n")
     written = ["runs.csv", "aggregate.json"]
-    if not a.no_plot:
-        try:
-            plot(rows, agg, out / "sweep.png")
-            written.append("sweep.png")
-        except ImportError as e:
-            print(f"  (no plot: {e}; install with pip install '.[plot]')", file=sys.stderr)
+    if plots:
+        plot(rows, agg, out / "sweep.png")
+        written.append("sweep.png")
     print(format_aggregate(agg))
     print(f"  wrote {', '.join(written)} to {out}/")
+    if not a.no_plot and not plots:
+        print(f"note: {user_input.PLOT_HINT}", file=sys.stderr)
     return 0
+
+
+def execute(engine, tasks: list, csv_path: Path, append: bool, progress: Progress) -> int:
+    """Run the tasks on the engine, appending rows to runs.csv as they finish; 0, or the exit
+    status of a sweep that could not start (2) or was interrupted (130)."""
+    try:
+        engine.__enter__()  # starts the pool or the cluster, checks the workers
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(f"  on {engine.describe()}", file=sys.stderr)
+    progress.t0 = time.perf_counter()  # the ETA is the runs' rate, not the cluster's start
+    for w in getattr(engine, "warnings", list)():
+        print(f"  warning: {w}", file=sys.stderr)
+    finished = False
+    try:
+        with RowWriter(csv_path, append=append) as writer:
+            run_all(tasks, engine, writer.write, progress)
+        finished = True
+    except KeyboardInterrupt:
+        progress.close()
+        print(f"interrupted: {progress.done} of {progress.n} runs are in {csv_path}; "
+              f"continue with the same options and --resume", file=sys.stderr)
+        return 130
+    except sweep_engines.EngineLost as e:
+        progress.close()
+        print(f"error: {e}; {progress.done} of {progress.n} runs are in {csv_path}; "
+              f"continue with the same options and --resume", file=sys.stderr)
+        return 1
+    finally:
+        engine.__exit__(None if finished else KeyboardInterrupt, None, None)
+    progress.close()
+    if engine.resubmitted:
+        print(f"  {engine.resubmitted} runs resubmitted after a worker process died", file=sys.stderr)
+    return 0
+
+
+DESIGN_EXCLUDED = ("workers", "engine")  # how a sweep runs, not which runs it has
+
+
+def design_of(scenario: str, options: dict) -> dict:
+    """What fixes the rows of a sweep (design.json; --resume checks it), as JSON values."""
+    design = {"scenario": scenario, **{k: v for k, v in options.items() if k not in DESIGN_EXCLUDED}}
+    return json.loads(json.dumps(design))
+
+
+def design_differences(old: dict, new: dict, prefix: str = "") -> list[str]:
+    """'key new (the sweep has old)' for every setting that differs, nested keys as a.b."""
+    out = []
+    for k in sorted(set(old) | set(new), key=str):
+        o, n = old.get(k, "(none)"), new.get(k, "(none)")
+        if isinstance(o, dict) and isinstance(n, dict):
+            out += design_differences(o, n, f"{prefix}{k}.")
+        elif o != n:
+            out.append(f"{prefix}{k} {json.dumps(n)} (the sweep has {json.dumps(o)})")
+    return out
+
+
+def resume_state(out: Path, design: dict, n_runs: int) -> tuple[set, int]:
+    """The runs already done in ``out`` and how many failed; ValueError when ``out`` holds no
+    sweep or another design."""
+    path = out / "design.json"
+    if not path.exists():
+        raise ValueError(f"--resume: {out} holds no sweep to continue (no design.json)")
+    try:
+        stored = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise ValueError(f"--resume: {path} is not JSON ({e})") from None
+    diffs = design_differences(stored, design)
+    if diffs:
+        more = f"; and {len(diffs) - 2} more" if len(diffs) > 2 else ""
+        raise ValueError(f"--resume: the options differ from the sweep in {out}: {'; '.join(diffs[:2])}{more}")
+    return finished_runs(out / "runs.csv", n_runs)
 
 
 def format_aggregate(agg: dict) -> str:
@@ -566,10 +877,19 @@ def format_aggregate(agg: dict) -> str:
         lines += [f"  settle time    {p(agg['settle_time_s']['successful'], 's')}",
                   f"  final |y|      {p(agg['final_error']['abs_y_mm']['all'], 'mm')}",
                   f"  final |theta|  {p(agg['final_error']['abs_theta_deg']['all'], 'deg')}"]
+    elif agg["scenario"] == "track":
+        tr = agg["track"]
+        lines += [f"  RMS error      {p(tr['rms_mm'], 'mm')} (vs the reference, after 2 s)",
+                  f"  max error      {p(tr['max_mm'], 'mm')}",
+                  f"  heading max    {p(tr['heading_max_deg'], 'deg')}",
+                  f"  |time lag|     {p(tr['lag_ms'], 'ms')}"]
     else:
         lines += [f"  completion     {p(agg['completion_time_s']['successful'], 's')}",
                   f"  final dist.    {p(agg['final_distance_mm']['all'], 'mm')}",
                   f"  targets hit    {agg['targets_reached']}"]
+    if "min_clearance_mm" in agg:
+        mc = agg["min_clearance_mm"]
+        lines.append(f"  min clearance  smallest {mc['min']:.3g} mm; {p(mc, 'mm')}; {agg['collisions']} runs hit one")
     lines += [f"  contact losses {agg['contact_losses']}",
               f"  fallbacks      {agg['fallback_ticks']} ticks in {agg['runs_with_fallbacks']} runs",
               f"  stops          {agg['stop_codes']}",

@@ -17,6 +17,7 @@ import json
 import re
 import shutil
 import subprocess
+import time
 from pathlib import Path
 
 import numpy as np
@@ -105,7 +106,9 @@ def test_library_exports_one_prefix_and_allocates_nothing(folder):
         pytest.skip("nm not installed")
     defined = subprocess.run(["nm", "-D", "--defined-only", str(lib)], capture_output=True, text=True).stdout.split()
     exported = [s for s in defined[2::3]]
-    assert exported and all(s.startswith("pscg_fom_") for s in exported), exported
+    assert exported and all(s.startswith("pscg_") for s in exported), exported
+    # the controller's API and the model functions of pscg.h (a user's program links only -lpscg_fom)
+    assert {"pscg_fom_tick", "pscg_hybrid", "pscg_linearize"} <= set(exported)
     undefined = subprocess.run(["nm", "-D", "--undefined-only", str(lib)], capture_output=True, text=True).stdout
     assert not re.search(r"\b(malloc|calloc|realloc|free)\b", undefined), undefined
 
@@ -180,13 +183,15 @@ def test_fallback_matches_fom_py():
     Xs[0] = 0.05 * h * np.arange(N + 1)
     Us = np.zeros((2, N))
     Us[0] = 0.05
-    good, bad = np.zeros(4), np.array([0.0, 0.0, 0.0, 0.02])
+    good, bad = np.array([0.0, 0.003, np.radians(4.0), 0.0003]), np.array([0.0, 0.0, 0.0, 0.02])
     for x0, expect in ((bad, "v_n_min straight"), (good, None), (bad, "previous plan"), (bad, "previous plan")):
         a, b = py.control(x0, Xs, Us), c.control(x0, Xs, Us)
         assert b.fallback == a.fallback == expect
         assert b.family == a.family
         assert np.abs(a.u - b.u).max() <= U_TOL
     assert np.allclose(c.plan(), py._last_plan, atol=U_TOL)
+    # the plan changes from step to step, so replaying the wrong step would show
+    assert np.abs(np.diff(py._last_plan[:, :3], axis=1)).min() > 10 * U_TOL
 
 
 def test_run_time_settings_are_honoured(runs):
@@ -359,8 +364,14 @@ def test_c_tick_time_next_to_the_python_tick_time(runs, harness, tmp_path):
         c_t = {}
         for nt in (1, 2):
             with CFOMController(settings=settings, n_threads=nt) as c:
+                t0 = time.perf_counter()
                 c_t[nt] = c.time_ticks(ticks, repeats=3)
-            assert np.all(c_t[nt] > 0) and np.all(np.isfinite(c_t[nt]))
+                wall = time.perf_counter() - t0
+            assert c_t[nt].shape == (3, len(ticks)) and np.all(np.isfinite(c_t[nt]))
+            # the C clock is in seconds and times the ticks: together they are most of the
+            # call's wall time (the rest: re-initialising the controller per replay), never more
+            assert 0.5 * wall <= c_t[nt].sum() <= wall, (nt, c_t[nt].sum(), wall)
+            assert np.all(c_t[nt] > 1e-6)  # a tick solves up to three QPs: not under a microsecond
         py_t = python_tick_times(ticks, SliderParams(), settings, repeats=1)
         report[name] = {"c_ms": stats_ms(c_t[1]), "c_2_threads_ms": stats_ms(c_t[2]), "python_ms": stats_ms(py_t)}
     out = controller_codegen.default_dir() / "tick_times.json"

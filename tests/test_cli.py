@@ -46,12 +46,12 @@ def test_same_inputs_give_the_same_trajectory(tmp_path):
 def test_config_file_and_overrides(tmp_path):
     cfg = tmp_path / "c.toml"
     cfg.write_text('[scenario]\nduration = 2.0\nperturbation = [0, 0.005, 5, 0]\n[mpc]\nN = 20\n[plant]\nmu_p = 0.25\n')
-    p = run_cli("--config", str(cfg), "--set", "mpc.N=15", "--print-config")
+    p = run_cli("--config", str(cfg), "--set", "mpc.N=15", "--print-config", "json")
     assert p.returncode == 0, p.stderr
     r = json.loads(p.stdout)
     assert r["mpc"]["N"] == 15 and r["scenario"]["duration"] == 2.0 and r["plant"]["mu_p"] == 0.25
     assert r["model"]["mu_p"] == 0.3 and r["scenario"]["perturbation"] == [0, 0.005, 5, 0]
-    p = run_cli("--print-config", "--scenario", "targets")
+    p = run_cli("--print-config", "json", "--scenario", "targets")
     assert json.loads(p.stdout)["mpc"]["v_t_max"] == 0.3  # the paper's target-tracking bound
 
 
@@ -63,7 +63,7 @@ def test_config_file_and_overrides(tmp_path):
     (["--set", "model.a=nan"], "model.a must be finite"),
     (["--set", "mpc.h=0"], "h must be positive, got 0"),
     (["--set", "mpc.v_n_min=0.2"], "v_n_min (0.2) must not exceed v_n_max"),
-    (["--set", "mpc.frobnicate=1"], "unknown key(s) ['frobnicate']"),
+    (["--set", "mpc.frobnicate=1"], "[mpc] unknown key 'frobnicate'"),
     (["--set", "scenario.targets=[[0.2, inf]]", "--scenario", "targets"], "scenario.targets[0][1] must be finite"),
     (["--config", "/no/such.toml"], "not found"),
 ])

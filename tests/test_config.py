@@ -17,12 +17,12 @@ REPO = Path(__file__).resolve().parent.parent
 
 # (class of bad input, --set arguments, the same as a TOML file, text the message must contain)
 CASES = [
-    ("unknown key [mpc]", ["mpc.frobnicate=1"], "[mpc]\nfrobnicate = 1\n", "unknown key(s) ['frobnicate']"),
-    ("unknown key [plant]", ["plant.mu=0.3"], "[plant]\nmu = 0.3\n", "plant: unknown key(s) ['mu']"),
+    ("unknown key [mpc]", ["mpc.frobnicate=1"], "[mpc]\nfrobnicate = 1\n", "[mpc] unknown key 'frobnicate'"),
+    ("unknown key [plant]", ["plant.mu=0.3"], "[plant]\nmu = 0.3\n", "[plant] unknown key 'mu' (did you mean 'mu_p'?)"),
     ("unknown key [scenario]", ["scenario.tolerance=0.01"], "[scenario]\ntolerance = 0.01\n",
-     "unknown key(s) ['tolerance'] for scenario 'line'"),
+     "[scenario] unknown key 'tolerance' (a key of scenario 'targets'"),
     ("unknown key [disturbance]", ["disturbance.noise=0.1"], "[disturbance]\nnoise = 0.1\n",
-     "[disturbance] unknown key(s) ['noise']"),
+     "[disturbance] unknown key 'noise'"),
     ("unknown section", ["physics.g=9.8"], "[physics]\ng = 9.8\n", "unknown section"),
     ("wrong type: horizon", ["mpc.N=2.5"], "[mpc]\nN = 2.5\n", "N (horizon) must be an integer >= 1, got 2.5"),
     ("wrong type: number", ["plant.mu_p=abc"], '[plant]\nmu_p = "abc"\n', "plant.mu_p must be a number, got 'abc'"),
@@ -116,7 +116,7 @@ def test_bad_set_syntax_and_unknown_mode(capsys):
 
 def test_disturbance_section_is_resolved_and_printed(capsys):
     assert run.main(["--set", "disturbance.noise_std=[0,0.001,1,0]", "--set", "disturbance.delay_ticks=2",
-                     "--print-config"]) == 0
+                     "--print-config", "json"]) == 0
     import json
 
     d = json.loads(capsys.readouterr().out)["disturbance"]
@@ -129,14 +129,14 @@ def test_disturbance_section_is_resolved_and_printed(capsys):
     (lambda: SliderParams(mu_p=0), "mu_p must be positive, got 0"),
     (lambda: SliderParams(b=float("nan")), "b must be finite, got nan"),
     (lambda: SliderParams(m="1"), "m must be a number, got '1'"),
-    (lambda: SliderParams.from_dict({"mu": 1}), "unknown key(s) ['mu']"),
+    (lambda: SliderParams.from_dict({"mu": 1}), "unknown key 'mu' (did you mean 'mu_p'?)"),
     (lambda: MPCSettings(N=0), "N (horizon) must be an integer >= 1, got 0"),
     (lambda: MPCSettings(N=True), "N (horizon) must be an integer >= 1, got True"),
     (lambda: MPCSettings(h=-1), "h must be positive, got -1"),
     (lambda: MPCSettings(v_n_min=0.2, v_n_max=0.1), "v_n_min (0.2) must not exceed v_n_max (0.1)"),
     (lambda: MPCSettings(solver="gurobi"), "solver must be one of"),
     (lambda: scenarios.make_scenario("circle"), "unknown scenario 'circle'"),
-    (lambda: scenarios.make_scenario("line", speed=1), "unknown key(s) ['speed']"),
+    (lambda: scenarios.make_scenario("line", speed=1), "[scenario] unknown key 'speed'"),
     (lambda: scenarios.make_scenario("targets", targets=[[0.1, float("inf")]]), "targets[0][1] must be finite"),
     (lambda: scenarios.make_scenario("targets", targets=[]), "scenario.targets must not be empty"),
     (lambda: scenarios.make_scenario("targets", targets=5), "scenario.targets must be a list of [x, y], got 5"),
@@ -146,7 +146,7 @@ def test_disturbance_section_is_resolved_and_printed(capsys):
     (lambda: DisturbanceSettings(delay_ticks=-1), "delay_ticks must be an integer >= 0, got -1"),
     (lambda: DisturbanceSettings(seed=1.5), "seed must be an integer >= 0, got 1.5"),
     (lambda: DisturbanceSettings(pushes_rate_hz=1, push_max=[0, 0, 0, 0]), "push_max must not be all zero"),
-    (lambda: DisturbanceSettings.from_dict({"delay": 1}), "[disturbance] unknown key(s) ['delay']"),
+    (lambda: DisturbanceSettings.from_dict({"delay": 1}), "[disturbance] unknown key 'delay'"),
     (lambda: config.RunConfig(mpc={"p_y_max": 0.05}).validate(), "mpc.p_y_max (0.05 m) lies beyond the face"),
     (lambda: config.RunConfig(scenario_name="circle").validate(), "unknown scenario 'circle'"),
     (lambda: config.RunConfig(plant={"substeps": 0}).validate(), "plant.substeps must be an integer >= 1, got 0"),

@@ -116,14 +116,19 @@ class CountingSolver(QPSolver):
 
 def test_controller_reports_and_skips_infeasible_first_steps():
     ctrl = FOMController(solver_factory=CountingSolver)
+    n_skipped = 0
     for x0, Xs, Us in near_bound_ticks(20):
         before = {k: s.solves for k, s in ctrl.solvers.items()}
         res = ctrl.control(x0, Xs, Us)
+        verdicts = dict(zip(ctrl.families, ctrl.first_step_feasible()))
         for k, s in ctrl.solvers.items():
             skipped = res.statuses[k] == "primal infeasible (first step, not solved)"
             assert (s.solves == before[k]) == skipped
+            assert skipped == (not verdicts[k])  # skipped exactly when the first step is infeasible
             if skipped:
                 assert k in res.failed and np.isnan(res.costs[k])
+            n_skipped += skipped
+    assert n_skipped >= 5  # these ticks do have infeasible first steps (test above: 1 in 3)
 
 
 def test_c_controller_gives_the_same_verdicts():

@@ -96,7 +96,7 @@ def test_first_step_is_an_exact_euler_step_of_each_mode(sx, slider):
 
 
 def closed_loop_states(scenario_name, every=7):
-    sc = scenarios.make_scenario(scenario_name)
+    sc = scenarios.paper_experiment(scenario_name)
     settings = MPCSettings(v_t_max=0.3) if scenario_name == "targets" else MPCSettings()
     log = simulate.run_closed_loop(sc, FOMController(settings=settings), plant.Plant())
     sc.reset()
@@ -192,3 +192,23 @@ def test_broken_backends_are_failures_not_answers(double):
     res = ctrl.control([0, 0, 0, 0], Xs, Us)
     assert res.family is None and res.fallback and np.all(np.isfinite(res.u))
     assert all(v != "solved" or double is LyingSolver for v in res.statuses.values())
+
+
+def test_each_paper_family_first_input_is_in_its_mode_by_the_physics():
+    """M1 slides up, M2 slides down, M3 sticks (the paper's names): each family's first
+    input, applied at the measured state, puts the plant (the motion cone of the hybrid
+    dynamics, checked against the limit-surface physics) in that mode."""
+    ctrl = FOMController(settings=MPCSettings(solver="clarabel"))
+    want = {"M1": "slide_up", "M2": "slide_down", "M3": "stick"}
+    checked = 0
+    for x0 in perturbed_states(np.random.default_rng(8), 6):
+        Xs, Us = line_nominal(0.5, N, H)
+        ctrl.control(x0, Xs, Us)
+        for name, mode in want.items():
+            r = ctrl.solve_family(name)
+            if not r.ok:
+                continue
+            u0 = Us[:, 0] + r.z[4 * N:4 * N + 2]
+            assert plant.xdot(x0, u0)[1] == mode, (name, x0, u0)
+            checked += 1
+    assert checked >= 15

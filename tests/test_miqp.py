@@ -1,7 +1,7 @@
 """The big-M MIQP (Bonmin): its rows, its optimum against the FOM families, its closed loop.
 
 The Bonmin-dependent tests are skipped when CasADi has no Bonmin plugin.  The closed-loop
-test takes ~1 min.
+test takes ~10 s.
 """
 from __future__ import annotations
 
@@ -50,7 +50,7 @@ def setup(request):
     if not bonmin_available():
         pytest.skip("CasADi's Bonmin plugin is not available (casadi.has_nlpsol('bonmin') is False)")
     cfg = CONFIGS[request.param]
-    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(fom_cutoff=False, time_limit_s=60, **cfg))
+    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(solver="bonmin", fom_cutoff=False, time_limit_s=60, **cfg))
     N = ctl.settings.N
     fams = {k: s for k, s in two_phase_families(N, N).items() if ctl.problem.representable(s)}
     ref = FOMController(settings=ctl.settings, families=fams, solver_factory=_clarabel)
@@ -77,7 +77,7 @@ def test_settings_defaults_and_from_dict():
     assert s.block_lengths(35) == (1, 1, 33)
     assert MIQPSettings(blocks="none").block_lengths(5) == (1,) * 5
     assert MIQPSettings.from_dict({"N": 10, "blocks": [1, 2, 3, 4]}).block_lengths(10) == (1, 2, 3, 4)
-    with pytest.raises(ValueError, match=r"unknown key\(s\) \['horizon'\]"):
+    with pytest.raises(ValueError, match=r"\[miqp\] unknown key 'horizon'"):
         MIQPSettings.from_dict({"horizon": 10})
     with pytest.raises(ValueError, match="blocks"):
         MIQPSettings(N=None, blocks=[2, 2]).block_lengths(5)
@@ -88,7 +88,7 @@ def test_missing_bonmin_is_reported(monkeypatch):
     with pytest.raises(RuntimeError, match="Bonmin"):
         miqp_mod.require_bonmin()
     with pytest.raises(RuntimeError, match="Bonmin"):
-        MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=4))
+        MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=4, solver="bonmin"))
 
 
 def test_family_sets():
@@ -108,7 +108,7 @@ def test_family_sets():
 # ---------------------------------------------------------------- the MIQP
 @needs_bonmin
 def test_blocked_schedules_are_checked():
-    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=6, blocks=[1, 2, 3]))
+    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=6, blocks=[1, 2, 3], solver="bonmin"))
     assert ctl.problem.nd == 9
     assert ctl.problem.representable(k_step_families(6)["up3"])
     with pytest.raises(ValueError, match="not constant over the blocks"):
@@ -171,7 +171,7 @@ def test_miqp_is_at_most_the_best_family(setup):
     <= the best of them (B-BB is exact); and its cost is its schedule's QP cost."""
     name, ctl, ref = setup
     N = ctl.settings.N
-    n = 10 if name == "N4" else 8
+    n = 6 if name == "N4" else 5
     gaps = []
     for x0, Xs, Us in _states(13, n, N):
         r = ctl.control(x0, Xs, Us)
@@ -186,16 +186,19 @@ def test_miqp_is_at_most_the_best_family(setup):
         assert one.control(x0, Xs, Us).costs["s"] == pytest.approx(J, rel=1e-7)
         assert np.all(r.u >= ctl.settings.u_lower) and np.all(r.u <= ctl.settings.u_upper)
         gaps.append((best - J) / J)
-    assert max(gaps) >= 0.0
+    # The two-phase families with K = N hold the optimum on these states (measured; the
+    # independent enumeration of every schedule is test_miqp_independent.py): the MIQP
+    # finds exactly their best, not a cheaper point that no schedule's QP reaches.
+    assert max(abs(g) for g in gaps) <= 1e-5, gaps
 
 
 @needs_bonmin
 def test_cutoff_keeps_the_optimum():
     """With the FOM cutoff (the default) the MIQP finds the same optimum as without."""
     N = 4
-    a = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=N, blocks="none", fom_cutoff=True))
-    b = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=N, blocks="none", fom_cutoff=False))
-    for x0, Xs, Us in _states(14, 4, N):
+    a = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=N, blocks="none", fom_cutoff=True, solver="bonmin"))
+    b = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=N, blocks="none", fom_cutoff=False, solver="bonmin"))
+    for x0, Xs, Us in _states(14, 3, N):
         ra, rb = a.control(x0, Xs, Us), b.control(x0, Xs, Us)
         assert ra.costs["miqp"] == pytest.approx(rb.costs["miqp"], rel=1e-6, abs=1e-12)
         assert ra.costs["miqp"] <= min(v for k, v in ra.costs.items() if k.startswith("fom:")) * (1 + 1e-6)
@@ -204,7 +207,7 @@ def test_cutoff_keeps_the_optimum():
 @needs_bonmin
 def test_time_out_falls_back_to_fom():
     """A time limit too short for any feasible point: the tick applies the FOM solution."""
-    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=8, blocks="none", fom_cutoff=False,
+    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=8, blocks="none", fom_cutoff=False, solver="bonmin",
                                                                    time_limit_s=1e-3))
     x0, Xs, Us = _states(15, 1, 8)[0]
     r = ctl.control(x0, Xs, Us)
@@ -216,9 +219,9 @@ def test_time_out_falls_back_to_fom():
     np.testing.assert_allclose(r.u, fom.u, atol=1e-7)
 
 
-@needs_bonmin
-def test_closed_loop_line_stabilises():
-    """MIQP MPC (N = 15, blocks 1, 1, 13) on a shortened line: the perturbation decays."""
+def test_default_miqp_closed_loop_recovers_from_the_papers_perturbation():
+    """The MIQP controller as `--mode miqp` runs it (the default solver), N = 15, blocks
+    1, 1, 13, on the paper's line with its perturbation: |y| < 2 mm, |theta| < 2 deg at the end."""
     from pushslider_cg.plant import Plant
     from pushslider_cg.scenarios import LineScenario
     from pushslider_cg.simulate import run_closed_loop
@@ -226,12 +229,33 @@ def test_closed_loop_line_stabilises():
     sc = LineScenario(duration=3.5)
     ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=15, blocks=[1, 1, 13]))
     log = run_closed_loop(sc, ctl, Plant())
-    assert sc.perturbed_at is not None and not log.contact_lost
-    ys = np.abs([k.x[1] for k in log.ticks])
-    assert ys.max() > 0.008  # the perturbation happened
+    assert sc.perturbed_at is not None and not log.contact_lost and len(log.ticks) == 117
+    assert max(abs(k.x[1]) for k in log.ticks) > 0.008  # the perturbation happened
     x = log.final_state
     assert abs(x[1]) < 2e-3 and abs(math.degrees(x[2])) < 2.0, x
     assert ctl.miqp_fallbacks == 0
+
+
+@needs_bonmin
+def test_closed_loop_line_stabilises():
+    """MIQP MPC (N = 10, blocks 1, 9: 9 schedules) in closed loop: the perturbation (early, so
+    the run is short: 26 perturbed ticks, ~10 s CPU) decays steadily, without a FOM fallback."""
+    from pushslider_cg.plant import Plant
+    from pushslider_cg.scenarios import LineScenario
+    from pushslider_cg.simulate import run_closed_loop
+
+    sc = LineScenario(duration=0.9, perturb_at_x=0.005, perturbation=(0.0, 0.005, 8.0, 0.0))
+    ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=10, blocks=[1, 9], solver="bonmin"))
+    log = run_closed_loop(sc, ctl, Plant())
+    assert sc.perturbed_at is not None and not log.contact_lost and ctl.miqp_fallbacks == 0
+    xs = np.array([k.x for k in log.ticks] + [log.final_state])
+    ys = np.abs(xs[:, 1])
+    assert ys.max() > 0.007  # the perturbation happened (5 mm, and the slider drifts on at first)
+    k = int(np.argmax(ys))
+    assert abs(xs[-1, 1]) < 0.6 * ys.max() and np.all(np.diff(ys[k:]) <= 1e-5)  # y decays steadily
+    assert abs(math.degrees(xs[-1, 2])) < 1.0  # from 8 deg
+    # Bonmin on the paper's 3.5 s run (the test above with solver "bonmin"): |y| < 2 mm and
+    # |theta| < 2 deg at the end, no fallback, but 58 s: too long for the default run
 
 
 @needs_bonmin
@@ -240,6 +264,7 @@ def test_compare_command_writes_gaps(tmp_path, capsys):
 
     out = tmp_path / "gap.json"
     rc = compare.main(["--scenario", "line", "--duration", "1.95", "--every", "16", "--N", "4", "--blocks", "none",
+                       "--solver", "bonmin",
                        "--families", "paper,k3", "--json", str(out), "--quiet"])
     assert rc == 0
     printed = capsys.readouterr().out
@@ -262,7 +287,7 @@ def test_compare_rejects_bad_arguments(capsys):
     from pushslider_cg import compare
 
     if not bonmin_available():
-        assert compare.main(["--scenario", "line"]) == 1
+        assert compare.main(["--scenario", "line", "--solver", "bonmin"]) == 1
         return
     assert compare.main(["--families", "paper,nope"]) == 2
     assert "unknown family set" in capsys.readouterr().err

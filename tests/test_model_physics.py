@@ -297,3 +297,51 @@ def test_default_c():
     assert p.c == pytest.approx(0.034434, abs=1e-6)
     assert mean_radius_numeric(0.09, 0.09) == pytest.approx(0.034434, abs=1e-6)
     assert p.vector()[0] == pytest.approx(mean_radius_numeric(p.a, p.b), rel=1e-12)
+
+
+def _cone_rows(funcs, X, U, S, eps):
+    """h(x, u) of each cone row (CONE_ROWS order) from the compiled-from-SX linearisation: G = -h."""
+    n = X.shape[1]
+    out = funcs["pscg_linearize"].map(n)(X, U, S, np.full((1, n), eps))
+    return -np.array(out[5])  # (4, n)
+
+
+def _satisfies(h, mode, tol=0.0):
+    """Does each sample satisfy every cone row the code assigns to `mode`?"""
+    return np.all(h[list(model.MODE_CONE_ROWS[mode]), :] <= tol, axis=0)
+
+
+def test_the_cone_rows_of_each_mode_hold_exactly_where_the_physics_is_in_that_mode(funcs, contact_samples):
+    """eps = 0: the mode of Coulomb's law (independent limit-surface solve) satisfies all
+    of its cone rows and no other mode's rows all hold."""
+    X, U, S, phys = contact_samples
+    _, code = _expected(phys)
+    h = _cone_rows(funcs, X, U, S, 0.0)
+    for c, mode in ((1, "stick"), (2, "slide_up"), (3, "slide_down")):
+        here = code == c
+        assert here.sum() >= 300
+        assert np.all(_satisfies(h, mode)[here]), mode
+        assert not np.any(_satisfies(h, mode)[~here]), mode
+
+
+def test_the_sliding_rows_demand_the_epsilon_margin(funcs, sliders):
+    """eps > 0: a sliding row holds exactly when the pusher slides by at least eps (m/s of
+    v_t beyond the physical motion-cone edge), never for the other sliding mode, and the
+    sticking rows do not depend on eps."""
+    eps = 0.005
+    rng = np.random.default_rng(33)
+    X, U, S, phys = _draw(rng, sliders, 40, (0.01, 0.2))
+    # v_t at a controlled distance d (m/s) beyond one edge of the physical motion cone
+    side = rng.choice([1, -1], X.shape[1])
+    d = rng.uniform(-2 * eps, 3 * eps, X.shape[1])
+    d = np.where(np.abs(np.abs(d) - eps) < 1e-6, d + 3e-6, d)  # away from the margin's edge
+    d = np.where(np.abs(d) < 1e-6, 1e-5, d)
+    d = np.maximum(d, -0.4 * (phys.gamma_t - phys.gamma_b) * U[0])  # inside: not past the other edge
+    U[1] = np.where(side > 0, phys.gamma_t * U[0] + d, phys.gamma_b * U[0] - d)
+    h = _cone_rows(funcs, X, U, S, eps)
+    up, down, stick = _satisfies(h, "slide_up"), _satisfies(h, "slide_down"), _satisfies(h, "stick")
+    beyond = d > eps
+    assert np.array_equal(up, (side > 0) & beyond) and np.array_equal(down, (side < 0) & beyond)
+    assert np.array_equal(stick, d < 0)  # inside the physical cone, whatever eps
+    assert not np.any(up & down)
+    assert ((d > 0) & (d < eps)).sum() >= 200 and beyond.sum() >= 200  # both sides of the margin

@@ -150,6 +150,66 @@ def test_a_push_off_the_face_stops_the_run():
     assert s["stop_reason"] == f"contact left the face (|p_y| = {abs(log.final_state[3]):.4f} m > b/2)"
 
 
+class OffTheFacePlant(Plant):
+    """A plant double whose step number `at` ends with the contact off the face."""
+
+    def __init__(self, at):
+        super().__init__()
+        self.at, self.calls = at, 0
+
+    def step(self, x, u, h, substeps=10):
+        self.calls += 1
+        r = super().step(x, u, h, substeps)
+        if self.calls == self.at:
+            r.x = r.x.copy()
+            r.x[3], r.left_face = 0.05, True
+        return r
+
+
+class PushBackOnTheFace:
+    """A disturbance double: from tick `at` on, every tick puts the contact back at p_y = 0."""
+
+    active = True
+
+    def __init__(self, at):
+        self.at, self.k = at, 0
+
+    def start(self, h, duration):
+        return self
+
+    def push(self, t, x):
+        self.k += 1
+        if self.k > self.at:
+            x = x.copy()
+            x[3] = 0.0
+            return x, ["push back onto the face"]
+        return x, []
+
+    def measure(self, x):
+        return x
+
+    def actuate(self, u):
+        return u
+
+    def report(self):
+        return {"noise_std": [], "delay_ticks": 0, "pushes_applied": 0, "seed": 0}
+
+
+def test_a_step_that_leaves_the_face_on_the_last_tick_stops_the_run():
+    log, s = run_line(plant=OffTheFacePlant(at=10), duration=10 * H)
+    assert s["stop_code"] == "left_face" and s["contact_lost"] and not s["success"]
+    assert s["ticks"] == 10 and s["time_s"] == pytest.approx(10 * H) and log.final_state[3] == 0.05
+    assert s["events"][-1] == {"t": round(10 * H, 4), "what": "contact left the face (|p_y| = 0.0500 m > b/2)"}
+
+
+def test_a_step_that_leaves_the_face_stops_the_run_even_if_a_push_puts_it_back():
+    rec = Recording()
+    log, s = run_line(rec, plant=OffTheFacePlant(at=5), disturbance=PushBackOnTheFace(at=5), duration=1.0)
+    assert s["stop_code"] == "left_face" and s["contact_lost"]
+    assert s["ticks"] == 5 and len(rec.seen) == 5 and s["time_s"] == pytest.approx(5 * H)
+    assert not any("push back" in e["what"] for e in s["events"])
+
+
 class NaNSensor:
     """A disturbance double: the pose sensor returns NaN from t = 0.3 s on."""
 
@@ -255,13 +315,13 @@ def test_one_family_failing_all_run_long_is_skipped_and_counted(index, name):
     assert all(k.costs[name] != k.costs[name] for k in log.ticks)  # nan: never a usable cost
     if name == "M3":  # sliding up and down suffice to recover from the paper's perturbation
         assert s["success"] and not s["contact_lost"]
-    # Without M1 (slide up) the run goes on but does not recover from the paper's perturbation
-    # (+15 deg needs the contact to slide up): measured y error 15 mm after 6 s.
+    else:  # without M1 (slide up) the run goes on but does not recover from +15 deg (measured: 15 mm)
+        assert not s["success"] and not s["contact_lost"] and abs(s["final_error"]["y"]) > 5e-3
 
 
 def test_all_families_failing_falls_back_every_tick_without_an_exception():
     ctrl = FOMController(solver_factory=FailingSolver)
-    log, s = run_line(ctrl, duration=1.0)
+    log, s = run_line(ctrl, duration=0.99)
     assert s["fallbacks"] == s["ticks"] == 33 and s["family_counts"] == {"fallback": 33}
     assert {k.fallback for k in log.ticks} == {"v_n_min straight"}
     assert np.all(log.array("u") == [0.0, 0.0]) and not s["success"] and s["stop_code"] == "duration"

@@ -85,9 +85,10 @@ def test_update_path_equals_setup_path(perturbed_tick):
 def test_mismatched_units_are_refused(perturbed_tick):
     t1, t3 = perturbed_tick.templates["M1"], perturbed_tick.templates["M3"]
     s = ScaledSolver(make_solver("osqp"), t1.units())
-    if t1.m != t3.m:
-        with pytest.raises(ValueError, match="does not match its units"):
-            s.setup(t3.P, t3.q, t3.A(), t3.l, t3.u)
+    assert t1.m == t3.m - 1  # M1 has one cone row at step 0, M3 two
+    with pytest.raises(ValueError, match="does not match its units"):
+        s.setup(t3.P, t3.q, t3.A(), t3.l, t3.u)
+    s.setup(t1.P, t1.q, t1.A(), t1.l, t1.u)  # its own QP is accepted
 
 
 def test_osqp_scaling_setting_is_validated():

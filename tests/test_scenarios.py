@@ -23,6 +23,7 @@ def test_line_recovers_from_the_papers_perturbation(solver):
     assert s["perturbed_at_s"] == pytest.approx(1.53, abs=0.031)  # x reaches 0.075 m at 0.05 m/s
     assert s["settle_time_s"] is not None and s["settle_time_s"] < 3.0
     assert abs(s["final_error"]["y"]) < 1e-3 and abs(s["final_error"]["theta_deg"]) < 1.0
+    assert abs(s["final_error"]["x"]) < 5e-4  # on the nominal's clock too (measured 0.15 mm; v h = 1.5 mm)
     assert s["success"]
     # the perturbation really happened and was large
     ys = log.array("x")[:, 1]
@@ -30,10 +31,12 @@ def test_line_recovers_from_the_papers_perturbation(solver):
 
 
 def test_targets_are_all_reached_without_losing_contact():
-    log, s = run("targets")
+    log, s = run("targets", reference="paper", tolerance=0.01)  # the paper's reference and tolerance
     assert s["success"] and s["targets_reached"] == 3 and not s["contact_lost"]
     final = log.final_state
-    assert math.dist(final[:2], (0.3, 0.08)) < 0.0101 or s["stop_reason"] == "all targets reached"
+    assert s["stop_code"] == "targets_reached"
+    sc = scenarios.make_scenario("targets", reference="paper", tolerance=0.01)
+    assert math.dist(final[:2], (0.3, 0.08)) < sc.tolerance  # the run ends where the last target is reached
     assert s["family_counts"].get("M1", 0) + s["family_counts"].get("M2", 0) > 0  # it does slide to turn
 
 

@@ -33,8 +33,22 @@ def test_sweep_in_two_workers_matches_one_worker_and_writes_everything(tmp_path,
     assert [r["run"] for r in two] == ["0", "1", "2", "3"]
     assert all(r["error"] == "" and r["stop_code"] == "duration" for r in two)
     assert len({r["perturb_theta_deg"] for r in two}) == 4 and len({r["mu_p_mismatch"] for r in two}) == 4
+    # each run's verdict is the line criterion applied to its own numbers (settled after the
+    # perturbation, |y| < 1 mm, |theta| < 1 deg at the end, no contact loss) ...
+    for r in two:
+        ok = (r["settle_time_s"] != "" and abs(float(r["final_error_y_mm"])) < 1.0
+              and abs(float(r["final_error_theta_deg"])) < 1.0 and r["contact_lost"] == "False")
+        assert (r["success"] == "True") == ok, r
+    # ... and these conditions give both verdicts (the perturbations differ by 10x)
+    assert {r["success"] for r in two} == {"True", "False"}
     agg = json.loads((tmp_path / "two" / "aggregate.json").read_text())
-    assert agg["runs"] == 4 and agg["success"]["count"] == sum(r["success"] == "True" for r in two)
+    ok_rows = [r for r in two if r["success"] == "True"]
+    assert agg["runs"] == 4 and agg["success"]["count"] == len(ok_rows) and agg["success"]["rate"] == len(ok_rows) / 4
+    settle = [float(r["settle_time_s"]) for r in ok_rows]
+    assert agg["settle_time_s"]["successful"]["p50"] == pytest.approx(float(np.median(settle)))
+    assert agg["settle_time_s"]["successful"]["max"] == pytest.approx(max(settle))
+    worst_y = max(abs(float(r["final_error_y_mm"])) for r in two)
+    assert agg["final_error"]["abs_y_mm"]["all"]["max"] == pytest.approx(worst_y)
     assert agg["options"]["disturbance"] == {"noise_std": [0.0, 0.0003, 0.3, 0.0], "delay_ticks": 1}
     for key in ("settle_time_s", "final_error", "contact_losses", "runs_with_fallbacks", "fallback_ticks",
                 "stop_codes", "by_mu_p_mismatch", "failures"):
@@ -160,3 +174,33 @@ def test_wilson_interval():
     lo, hi = sweep.wilson(200, 200)
     assert hi == 1.0 and lo == pytest.approx(0.9812, abs=1e-3)
     assert math.isclose(sum(sweep.wilson(5, 10)), 1.0)
+
+
+def test_a_targets_sweep_runs_random_target_sets_and_aggregates_them(tmp_path):
+    """The sweep's targets branches: random targets per run, a perturbation at a drawn
+    time, the targets columns of the rows and the targets part of the aggregate."""
+    out = tmp_path / "t"
+    args = ["--scenario", "targets", "--runs", "3", "--seed", "5", "--n-targets", "1", "--workers", "1",
+            "--set", "scenario.duration=9", "--set", "scenario.reference='paper'", "--set", "scenario.tolerance=0.01",
+            "--perturb-max", "0", "0.004", "8", "0", "--perturb-window", "1", "2", "--quiet", "--no-plot",
+            "--out", str(out)]
+    assert sweep.main(args) == 0
+    rows = list(csv.DictReader((out / "runs.csv").open()))
+    conds = sweep.make_conditions(sweep.build_parser().parse_args(args))
+    assert len(rows) == 3 and all(r["error"] == "" for r in rows)
+    for r, c in zip(rows, conds):
+        assert json.loads(r["targets"]) == [list(t) for t in c["targets"]] and r["n_targets"] == "1"
+        assert 1.0 <= float(r["perturb_at_s"]) <= 2.0
+        reached = int(r["targets_reached"])
+        assert (r["success"] == "True") == (reached == 1 and r["contact_lost"] == "False")
+        if reached:  # where the run stopped: within the tolerance of the target
+            assert float(r["final_distance_mm"]) < 10.0 and r["stop_code"] == "targets_reached"
+    assert sum(r["success"] == "True" for r in rows) >= 2
+    agg = json.loads((out / "aggregate.json").read_text())
+    assert agg["scenario"] == "targets" and agg["success"]["count"] == sum(r["success"] == "True" for r in rows)
+    want = {}
+    for r in rows:
+        want[r["targets_reached"]] = want.get(r["targets_reached"], 0) + 1
+    assert {str(k): v for k, v in agg["targets_reached"].items()} == want
+    done = [float(r["completion_time_s"]) for r in rows if r["success"] == "True"]
+    assert agg["completion_time_s"]["successful"]["max"] == pytest.approx(max(done))

@@ -26,7 +26,13 @@ embed_threads: embed_threads.c $(MODEL) $(HEADERS)
 run: embed_demo
 	./embed_demo
 
+# A program linked against the C Family-of-Modes controller library (docs/embedding.md):
+#   make ctrl_demo D="$(python -m pushslider_cg.build --path controller)" && ./ctrl_demo
+ctrl_demo: ctrl_demo.c
+	@test -n "$(D)" || { echo 'set D to the controller folder: D="$$(python -m pushslider_cg.build --path controller)"'; exit 2; }
+	$(CC) $(STRICT) $(CFLAGS) -I$(D) ctrl_demo.c -L$(D) -lpscg_fom -Wl,-rpath,$(D) -pthread -o $@ -lm
+
 clean:
-	rm -f embed_demo embed_threads
+	rm -f embed_demo embed_threads ctrl_demo
 
 .PHONY: all run clean

@@ -48,7 +48,7 @@ static void print_array(const char *kind, const char *name, int rows, int cols, 
 static int dynamics(int k) {
   const double *arg[PSCG_DYNAMICS_SZ_ARG];
   double *res[PSCG_DYNAMICS_SZ_RES];
-  double w[PSCG_DYNAMICS_SZ_W + 1]; /* +1: a zero-size array is not C99 */
+  double w[PSCG_DYNAMICS_SZ_W]; /* pscg.h gives every size as at least 1 (valid C99) */
   double F[PSCG_NX * PSCG_NMODES], gamma[2];
   arg[0] = XS[k];
   arg[1] = US[k];
@@ -68,7 +68,7 @@ static int dynamics(int k) {
 static int hybrid(int k) {
   const double *arg[PSCG_HYBRID_SZ_ARG];
   double *res[PSCG_HYBRID_SZ_RES];
-  double w[PSCG_HYBRID_SZ_W + 1];
+  double w[PSCG_HYBRID_SZ_W];
   double xdot[PSCG_NX], mode;
   arg[0] = XS[k];
   arg[1] = US[k];
@@ -88,7 +88,7 @@ static int hybrid(int k) {
 static int linearize(int k) {
   const double *arg[PSCG_LINEARIZE_SZ_ARG];
   double *res[PSCG_LINEARIZE_SZ_RES];
-  double w[PSCG_LINEARIZE_SZ_W + 1];
+  double w[PSCG_LINEARIZE_SZ_W];
   double A[PSCG_NX * PSCG_NX * PSCG_NMODES], B[PSCG_NX * PSCG_NU * PSCG_NMODES];
   double F[PSCG_NX * PSCG_NMODES], E[PSCG_NCONE * PSCG_NX], D[PSCG_NCONE * PSCG_NU], G[PSCG_NCONE];
   arg[0] = XS[k];

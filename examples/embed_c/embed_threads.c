@@ -60,7 +60,7 @@ static int evaluate(int c, double *X, double *U, double *w, double *out) {
   double *res[PSCG_LINEARIZE_N35_SZ_RES];
   const double *harg[PSCG_HYBRID_SZ_ARG];
   double *hres[PSCG_HYBRID_SZ_RES];
-  double hw[PSCG_HYBRID_SZ_W + 1];
+  double hw[PSCG_HYBRID_SZ_W];
   nominal(c, X, U);
   arg[0] = X;
   arg[1] = U;

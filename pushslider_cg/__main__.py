@@ -1,0 +1,42 @@
+"""``python -m pushslider_cg``: the list of commands (each is ``python -m pushslider_cg.<name>``)."""
+from __future__ import annotations
+
+import sys
+
+COMMANDS = (
+    ("run", "one closed-loop experiment (line, targets, ...): summary, trajectory.csv, plots"),
+    ("sweep", "Monte Carlo robustness sweep of the FOM controller: runs.csv, aggregate.json, sweep.png"),
+    ("compare", "FOM against the MIQP (Bonmin): the cost gap per sampled tick"),
+    ("bench", "time per control tick, part by part, per QP backend and for the C controller"),
+    ("build", "compile the model library (and --controller: the C controller) ahead of time; where they are"),
+    ("ccontroller", "the generated C controller's tick against the Python one"),
+)
+
+
+def usage() -> str:
+    width = max(len(n) for n, _ in COMMANDS)
+    lines = ["pushslider_cg: pusher-slider Family-of-Modes MPC.  Commands:", ""]
+    lines += [f"  python -m pushslider_cg.{n:<{width}}  {what}" for n, what in COMMANDS]
+    lines += ["", "Each takes --help.  The Python API: docs/api.md (import pushslider_cg)."]
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else list(argv)
+    if argv and argv[0] not in ("-h", "--help"):
+        names = [n for n, _ in COMMANDS]
+        if argv[0] in names:  # python -m pushslider_cg run ... runs the command
+            import importlib
+
+            return importlib.import_module(f"pushslider_cg.{argv[0]}").main(argv[1:])
+        from .user_input import did_you_mean
+
+        print(f"error: unknown command {argv[0]!r}{did_you_mean(argv[0], names)}; commands: {', '.join(names)}",
+              file=sys.stderr)
+        return 2
+    print(usage())
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,811 @@
+"""Branch and bound over mode schedules: the proven optimum of the MIQP (``miqp.py``) with
+the project's own QP machinery, fast enough for the control loop.
+
+The MIQP of a tick is "choose one mode per block, then solve that schedule's QP": with the
+binaries fixed to a schedule it is exactly the FOM QP of that schedule (``qp.QPTemplate``),
+so its optimum is the least cost over all 3^blocks schedules.  A node of the tree fixes the
+modes of some blocks; the others are relaxed by the convex hull of their disjunction
+(Marcucci & Tedrake, HSCC 2019), which, for a piecewise-affine system with a cost that does
+not depend on the mode, is the tightest convex relaxation of each block:
+
+* a relaxed block b gets one copy (X^j_n, U^j_n) of its states and inputs per mode j and a
+  weight lambda_bj >= 0, sum_j lambda_bj = 1; x_bar_n = sum_j X^j_n, u_bar_n = sum_j U^j_n;
+* mode j's rows are written on its copy, their constants multiplied by lambda_bj:
+  within the block X^j_{n+1} = (I + h A_jn) X^j_n + h B_jn U^j_n + r_jn lambda_bj, and at its
+  end x_bar_{n+1} = sum_j of the same; the motion cone E_jn X^j_n + D_jn U^j_n <= G_jn lambda_bj;
+  the input bounds lo_n lambda_bj <= U^j_n <= hi_n lambda_bj; and a state box
+  xlo_n lambda_bj <= X^j_n <= xhi_n lambda_bj (interval reachability over every mode: it
+  holds for every point of every schedule, and makes a copy vanish with its weight);
+* at lambda_b = e_k the copy k is the block's own trajectory and the others are zero: the
+  QP of a node whose weights are all fixed is the schedule's QP.  Every schedule below a
+  node is a feasible point of its relaxation (lambda = its modes), so the node's optimum is a
+  lower bound of every leaf below it (``tests/test_bnb.py`` checks it on random nodes).
+
+Two engines share this QP and the search:
+
+* few blocks (3^blocks <= ``SMALL_TREE``, the default blocks [1, 1, N-2]: 27 schedules): the
+  leaves are ``QPTemplate``s in one ``TemplateGroup`` with the ``FirstStepCheck`` (a mode at
+  step 0 that cannot meet its first-step rows prunes its whole subtree), and each internal
+  node is its own QP with the fixed blocks written as plain mode rows (only the relaxed
+  blocks carry copies); every QP keeps its OSQP workspace across ticks (warm start).  The
+  blocks are branched longest first, so the first level fixes the long tail (N - 2 steps),
+  whose relaxation (two free single steps) costs about one leaf and prunes nine;
+* many blocks (``blocks = "none"``): one QP with every block relaxed; a node fixes weights
+  through the bounds of their rows (no refactorisation), warm-started from its parent.
+
+Search: best first on the bound; the incumbent starts from seed schedules (the FOM paper
+families and the previous tick's optimal schedule shifted by one step), each solved as a
+leaf first.  A node is pruned when its bound is >= J_inc (1 - gap_rel) - GAP_ABS.
+
+Accuracy.  Every bound is certified: weak duality over the column box (``ScaledOSQP``)
+turns whatever multiplier OSQP returns into a valid lower bound, so the first solve of a
+QP may be loose (eps 1e-4, 100-400 iterations) and still prune.  An incumbent's cost prunes
+too, so every new incumbent is re-solved at eps 1e-9 at once (Clarabel if OSQP does not
+converge in REFINE_MAX_ITER); a leaf whose certified bound does not clear the incumbent is
+re-solved at 1e-6, then 1e-9.  "Proven" therefore means: no schedule is better than the
+answer by more than gap_rel (default 1e-6) relative, up to the primal feasibility of the
+answer's QP solution (eps 1e-9 in the QP's characteristic units); infeasibility comes
+from the exact first-step test or from an OSQP / Clarabel certificate that is checked
+against the box.  On the node or time limit the search stops, the incumbent is the answer
+and the tick is "limit" with gap (J_inc - least open bound) / J_inc.
+"""
+from __future__ import annotations
+
+import heapq
+import itertools
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import osqp
+import scipy.sparse as sp
+
+from .model import MODE_CONE_ROWS, MODES, NMODES, NU, NX
+from .params import MPCSettings
+from .qp import (INPUT_UNITS, LENGTH_UNIT, STATE_UNITS, VELOCITY_UNIT, FirstStepCheck, HorizonData,
+                 QPTemplate, TemplateGroup, _Builder, cost_matrix, iu, ix)
+
+SMALL_TREE = 243  # at most this many schedules: leaves as cached QPTemplates (engine "small")
+OSQP_EPS = 1e-4  # eps_abs = eps_rel of the first solve of every QP (bounds are certified at any accuracy)
+OSQP_MAX_ITER = 150  # per first solve: a QP that needs more keeps the bound of its last multiplier
+REFINE_EPS = 1e-9  # the re-solve of a leaf that may be optimal, and of the answer
+MID_EPS = 1e-6  # first re-solve of a leaf whose bound does not clear the incumbent
+REFINE_MAX_ITER = 2000  # then Clarabel
+UNIVERSAL_MAX_ITER = 400  # the one QP of the many-block engine (warm-started from the parent node)
+NODE_MAX_ITER = 100  # relaxations: a few ADMM iterations already give a bound that prunes
+LEAF_EXPAND = 3  # small engine: a node with at most this many leaves is enumerated, not bounded
+GAP_ABS = 1e-12  # absolute slack of the pruning test (costs are >= 0)
+_SOLVED = int(osqp.SolverStatus.OSQP_SOLVED)
+_INFEASIBLE = (int(osqp.SolverStatus.OSQP_PRIMAL_INFEASIBLE),)
+
+__all__ = ["BnBSolver", "BnBResult", "block_schedules", "expand", "representable", "shifted", "reach_box"]
+
+
+# --------------------------------------------------------------------------- schedules
+def expand(block_modes, blocks) -> tuple:
+    """Mode per step from one mode per block."""
+    return tuple(int(m) for m, L in zip(block_modes, blocks) for _ in range(L))
+
+
+def block_schedules(blocks) -> list:
+    """Every schedule of the blocks (mode per step), 3^len(blocks) of them."""
+    return [expand(bm, blocks) for bm in itertools.product(range(NMODES), repeat=len(blocks))]
+
+
+def to_blocks(schedule, blocks) -> tuple | None:
+    """One mode per block, or None when the schedule is not constant over the blocks."""
+    out, n = [], 0
+    for L in blocks:
+        ms = set(schedule[n:n + L])
+        if len(ms) != 1:
+            return None
+        out.append(ms.pop())
+        n += L
+    return tuple(out)
+
+
+def representable(schedule, blocks) -> bool:
+    return to_blocks(tuple(schedule), blocks) is not None
+
+
+def shifted(schedule, blocks) -> tuple | None:
+    """The schedule one step later (its last mode held), as block modes, if representable."""
+    s = tuple(schedule[1:]) + (schedule[-1],)
+    return to_blocks(s, blocks)
+
+
+# --------------------------------------------------------------------------- state box
+class _ReachIndex:
+    def __init__(self, data: HorizonData):
+        N = data.N
+        n, j, r, k = np.meshgrid(np.arange(N), np.arange(NMODES), np.arange(NX), np.arange(NX), indexing="ij")
+        self.iA = np.vectorize(data.iA)(n, j, r, k)
+        n, j, r, k = np.meshgrid(np.arange(N), np.arange(NMODES), np.arange(NX), np.arange(NU), indexing="ij")
+        self.iB = np.vectorize(data.iB)(n, j, r, k)
+        n, j, r = np.meshgrid(np.arange(N), np.arange(NMODES), np.arange(NX), indexing="ij")
+        self.iF = np.vectorize(data.iF)(n, j, r)
+
+
+def reach_box(data: HorizonData, settings: MPCSettings, index: _ReachIndex | None = None):
+    """(lo, hi), each (N, 4): bounds of x_bar_1 .. x_bar_N over every schedule with inputs in
+    their bounds (interval hull of the three modes' linearised steps, p_y clipped to its
+    bound): every feasible point of every schedule lies in it.  Same construction as
+    ``MIQPProblem.reach_box`` (which sizes the big-M's)."""
+    index = index or _ReachIndex(data)
+    buf, N, h = data.buf, data.N, data.h
+    us = data.block("us").reshape(N, NU)
+    ulo, uhi = settings.u_lower[None, :] - us, settings.u_upper[None, :] - us
+    uc, ur = 0.5 * (ulo + uhi), 0.5 * (uhi - ulo)
+    pys = data.block("pys")
+    plo, phi = -settings.p_y_max - pys, settings.p_y_max - pys
+    A, B, F = buf[index.iA], buf[index.iB], buf[index.iF]
+    M = np.eye(NX) + h * A  # (N, 3, 4, 4)
+    M[0] = np.eye(NX)  # step 0 starts from the measured state (x_bar_0 enters the offset)
+    absM = np.abs(M)
+    d = h * np.einsum("njrk,nk->njr", B, uc) + h * F - data.block("dxs").reshape(N, NX)[:, None, :]
+    e = h * np.einsum("njrk,nk->njr", np.abs(B), ur)
+    xc, xr = data.block("xbar0").copy(), np.zeros(NX)
+    lo, hi = np.empty((N, NX)), np.empty((N, NX))
+    for n in range(N):
+        c = M[n] @ xc + d[n]
+        r = absM[n] @ xr + e[n]
+        lo_n, hi_n = (c - r).min(axis=0), (c + r).max(axis=0)
+        lo_n[3], hi_n[3] = max(lo_n[3], plo[n]), min(hi_n[3], phi[n])
+        if lo_n[3] > hi_n[3]:  # no p_y reachable within the bound: every schedule is infeasible
+            lo_n[3] = hi_n[3] = 0.5 * (lo_n[3] + hi_n[3])
+        lo[n], hi[n] = lo_n, hi_n
+        xc, xr = 0.5 * (lo_n + hi_n), 0.5 * (hi_n - lo_n)
+    pad = 1e-9 * (1.0 + max(np.abs(lo).max(), np.abs(hi).max()))  # round-off of the hull
+    return lo - pad, hi + pad
+
+
+# --------------------------------------------------------------------------- node QP
+class NodeQP:
+    """The QP of a node: blocks with a mode in ``fixed`` are plain mode rows (as QPTemplate),
+    blocks with None are relaxed by the convex hull (module docstring).
+
+    Variables: z = [x_bar_1..N, u_bar_0..N-1] (as the FOM QP, so P's leading block and the
+    plan are the same), then the copies, then the weights lambda_bj.  Every number is an
+    affine gather of ``src = [data.buf, box lo (4N), box hi (4N)]``.
+    """
+
+    def __init__(self, fixed, blocks, settings: MPCSettings, data: HorizonData):
+        N, h = settings.N, settings.h
+        self.fixed, self.blocks, self.N = tuple(fixed), tuple(blocks), N
+        nbuf = data.buf.size
+        self.n_src = nbuf + 2 * NX * N
+        zero = data.zero
+
+        def blo(n, c):  # src index of the box's lower bound of x_bar_n[c], n = 1..N
+            return nbuf + NX * (n - 1) + c
+
+        def bhi(n, c):
+            return nbuf + NX * N + NX * (n - 1) + c
+
+        ncol = (NX + NU) * N
+        col_unit = [*np.tile(STATE_UNITS, N), *np.tile(INPUT_UNITS, N)]
+        cX, cU, lam = {}, {}, {}
+        copy_of = []  # per copy column: the column of z it is a copy of
+        starts = np.concatenate([[0], np.cumsum(blocks)])
+        for b, m in enumerate(self.fixed):
+            if m is not None:
+                continue
+            for j in range(NMODES):
+                lam[(b, j)] = None
+            for n in range(starts[b], starts[b + 1]):
+                for j in range(NMODES):
+                    if n >= 1:
+                        cX[(n, j)] = ncol
+                        ncol += NX
+                        col_unit += list(STATE_UNITS)
+                        copy_of += [ix(n) + c for c in range(NX)]
+                    cU[(n, j)] = ncol
+                    ncol += NU
+                    col_unit += list(INPUT_UNITS)
+                    copy_of += [iu(N, n) + k for k in range(NU)]
+        for key in lam:
+            lam[key] = ncol
+            ncol += 1
+            col_unit.append(1.0)
+        self.nz, self.ncol = NX * N + NU * N, ncol
+        self.lam_col = lam
+        self.copy_of, self.n_lam = np.array(copy_of, dtype=np.intp), len(lam)
+        rows, cols = [], []
+        Aval, lo, up = _Builder(zero, 3), _Builder(zero, 3), _Builder(zero, 3)
+        row_unit = []
+        INF = np.inf
+        self.lam_rows = {}  # (b, j) -> row of 0 <= lambda <= 1 (the node fixes it here)
+        r = 0
+
+        def entry(col, c0, *terms):
+            rows.append(r)
+            cols.append(col)
+            Aval.add(c0, *terms)
+
+        def close(unit, l_c0, l_terms, u_c0, u_terms):
+            nonlocal r
+            lo.add(l_c0, *l_terms)
+            up.add(u_c0, *u_terms)
+            row_unit.append(unit)
+            r += 1
+
+        def rhs(n, j, c):  # r_jn[c] as gather terms (QPTemplate's dynamics right-hand side)
+            t = [(h, data.iF(n, j, c)), (-1.0, data.offset["dxs"] + NX * n + c)]
+            if n == 0:
+                t.append((1.0, data.offset["xbar0"] + c))
+            return t
+
+        for b, m in enumerate(self.fixed):
+            n0, n1 = int(starts[b]), int(starts[b + 1])
+            for n in range(n0, n1):
+                if m is not None:  # the mode's rows on x_bar, u_bar (QPTemplate)
+                    for c in range(NX):
+                        entry(ix(n + 1) + c, 1.0)
+                        if n >= 1:
+                            for k in range(NX):
+                                entry(ix(n) + k, -float(c == k), (-h, data.iA(n, m, c, k)))
+                        for k in range(NU):
+                            entry(iu(N, n) + k, 0.0, (-h, data.iB(n, m, c, k)))
+                        t = rhs(n, m, c)
+                        close(STATE_UNITS[c], 0.0, t, 0.0, t)
+                    for cr in MODE_CONE_ROWS[MODES[m]]:
+                        if n >= 1:
+                            for k in range(NX):
+                                entry(ix(n) + k, 0.0, (1.0, data.iE(n, cr, k)))
+                        for k in range(NU):
+                            entry(iu(N, n) + k, 0.0, (1.0, data.iD(n, cr, k)))
+                        close(VELOCITY_UNIT, -INF, (), 0.0, [(1.0, data.iG(n, cr))])
+                    continue
+                # relaxed: aggregates of the copies
+                if n >= 1:
+                    for c in range(NX):
+                        entry(ix(n) + c, 1.0)
+                        for j in range(NMODES):
+                            entry(cX[(n, j)] + c, -1.0)
+                        close(STATE_UNITS[c], 0.0, (), 0.0, ())
+                for k in range(NU):
+                    entry(iu(N, n) + k, 1.0)
+                    for j in range(NMODES):
+                        entry(cU[(n, j)] + k, -1.0)
+                    close(INPUT_UNITS[k], 0.0, (), 0.0, ())
+                # dynamics: on the next copy within the block, on x_bar at its end
+                inner = n + 1 < n1
+                for c in range(NX):
+                    if not inner:
+                        entry(ix(n + 1) + c, 1.0)
+                    for j in range(NMODES):
+                        if inner:
+                            entry(cX[(n + 1, j)] + c, 1.0)
+                        if n >= 1:
+                            for k in range(NX):
+                                entry(cX[(n, j)] + k, -float(c == k), (-h, data.iA(n, j, c, k)))
+                        for k in range(NU):
+                            entry(cU[(n, j)] + k, 0.0, (-h, data.iB(n, j, c, k)))
+                        entry(lam[(b, j)], 0.0, *[(-coef, i) for coef, i in rhs(n, j, c)])
+                        if inner:
+                            close(STATE_UNITS[c], 0.0, (), 0.0, ())
+                    if not inner:
+                        close(STATE_UNITS[c], 0.0, (), 0.0, ())
+                for j in range(NMODES):
+                    for cr in MODE_CONE_ROWS[MODES[j]]:  # E X + D U - G lambda <= 0
+                        if n >= 1:
+                            for k in range(NX):
+                                entry(cX[(n, j)] + k, 0.0, (1.0, data.iE(n, cr, k)))
+                        for k in range(NU):
+                            entry(cU[(n, j)] + k, 0.0, (1.0, data.iD(n, cr, k)))
+                        entry(lam[(b, j)], 0.0, (-1.0, data.iG(n, cr)))
+                        close(VELOCITY_UNIT, -INF, (), 0.0, ())
+                    for k in range(NU):  # (lo - u*) lambda <= U <= (hi - u*) lambda
+                        us = data.offset["us"] + NU * n + k
+                        entry(cU[(n, j)] + k, 1.0)
+                        entry(lam[(b, j)], -float(settings.u_lower[k]), (1.0, us))
+                        close(INPUT_UNITS[k], 0.0, (), INF, ())
+                        entry(cU[(n, j)] + k, 1.0)
+                        entry(lam[(b, j)], -float(settings.u_upper[k]), (1.0, us))
+                        close(INPUT_UNITS[k], -INF, (), 0.0, ())
+                    if n >= 1:  # xlo lambda <= X <= xhi lambda
+                        for c in range(NX):
+                            entry(cX[(n, j)] + c, 1.0)
+                            entry(lam[(b, j)], 0.0, (-1.0, blo(n, c)))
+                            close(STATE_UNITS[c], 0.0, (), INF, ())
+                            entry(cX[(n, j)] + c, 1.0)
+                            entry(lam[(b, j)], 0.0, (-1.0, bhi(n, c)))
+                            close(STATE_UNITS[c], -INF, (), 0.0, ())
+            if m is None:
+                for j in range(NMODES):
+                    entry(lam[(b, j)], 1.0)
+                self.sum_row = r
+                close(1.0, 1.0, (), 1.0, ())
+                for j in range(NMODES):
+                    entry(lam[(b, j)], 1.0)
+                    self.lam_rows[(b, j)] = r
+                    close(1.0, 0.0, (), 1.0, ())
+        for n in range(N):  # input bounds on u_bar (as QPTemplate)
+            for k in range(NU):
+                entry(iu(N, n) + k, 1.0)
+                us = data.offset["us"] + NU * n + k
+                close(INPUT_UNITS[k], float(settings.u_lower[k]), [(-1.0, us)], float(settings.u_upper[k]), [(-1.0, us)])
+        for n in range(1, N + 1):  # contact bounds
+            entry(ix(n) + 3, 1.0)
+            p = data.offset["pys"] + n - 1
+            close(LENGTH_UNIT, -settings.p_y_max, [(-1.0, p)], settings.p_y_max, [(-1.0, p)])
+        self.m = r
+        rows, cols = np.array(rows), np.array(cols)
+        order = np.lexsort((rows, cols))
+        if np.any((np.diff(cols[order]) == 0) & (np.diff(rows[order]) == 0)):
+            raise AssertionError("duplicate entries in the node QP pattern")
+        self.A_indices = rows[order].astype(np.int32)
+        self.A_indptr = np.searchsorted(cols[order], np.arange(ncol + 1)).astype(np.int32)
+        self._Aval, self._lo, self._up = Aval.build(order), lo.build(), up.build()
+        self.Ax, self.l, self.u = np.zeros(len(order)), np.zeros(self.m), np.zeros(self.m)
+        Pd = np.zeros(ncol)
+        Pd[: self.nz] = cost_matrix(settings).diagonal()
+        self.P_diag = Pd
+        self.col_unit = np.array(col_unit, float)
+        self.row_unit = np.array(row_unit, float)
+        w = Pd[NX * N: self.nz] * self.col_unit[NX * N: self.nz] ** 2
+        self.cost_unit = float(w.max()) if w.max() > 0 else 1.0
+
+    def update(self, src: np.ndarray) -> None:
+        self._Aval.eval(src, self.Ax)
+        self._lo.eval(src, self.l)
+        self._up.eval(src, self.u)
+
+    def A(self) -> sp.csc_matrix:
+        return sp.csc_matrix((self.Ax.copy(), self.A_indices, self.A_indptr), shape=(self.m, self.ncol))
+
+    def lambdas(self, x: np.ndarray) -> dict:
+        """{block: weights (3,)} of the relaxed blocks at a solution x."""
+        out = {}
+        for (b, j), c in self.lam_col.items():
+            out.setdefault(b, np.zeros(NMODES))[j] = x[c]
+        return out
+
+# --------------------------------------------------------------------------- QP backend
+@dataclass
+class QPOut:
+    status: str  # "optimal" | "infeasible" (certified) | "failed"
+    cost: float  # J of the returned point (nan unless optimal)
+    lb: float  # certified lower bound of the QP's optimum (weak duality over the column box)
+    z: np.ndarray | None  # the point, original units (all columns)
+    iterations: int = 0
+    xy: tuple | None = None  # scaled (x, y), for warm starts
+
+
+class ScaledOSQP:
+    """OSQP on a QP with diagonal P, in characteristic units (its Ruiz scaling off, no
+    polishing), returning with every solution a *certified* lower bound of the optimum.
+
+    The bound is weak duality over a box that contains every point that matters (the column
+    box: ``reach_box``, the input bounds, [0, 1] for the weights): for any multiplier y,
+      J* >= sum_i min_{lo_i <= z_i <= hi_i} (1/2 P_ii z_i^2 + (A'y)_i z_i) - y+' u + y-' l,
+    (y+ where u is finite, y- where l is finite), exact arithmetic aside; with OSQP's y at
+    eps 1e-9 it lies within ~1e-10 relative of the optimum here (1e-5..1e-3 at eps 1e-4).  An infeasibility
+    certificate y is accepted only when the same expression without P is > 0 for it.
+    """
+
+    def __init__(self, P_diag, A: sp.csc_matrix, l, u, row_unit, col_unit, cost_unit, eps=OSQP_EPS,
+                 max_iter=OSQP_MAX_ITER):
+        self.Pd = np.asarray(P_diag, float)
+        self.rf, self.cf, self.c = 1.0 / np.asarray(row_unit, float), np.asarray(col_unit, float), float(cost_unit)
+        cols = np.repeat(np.arange(A.shape[1]), np.diff(A.indptr))
+        self.af = self.rf[A.indices] * self.cf[cols]
+        self.Ph = self.Pd * self.cf ** 2 / self.c
+        self.Ah = sp.csc_matrix((A.data * self.af, A.indices, A.indptr), shape=A.shape)
+        self.AhT = self.Ah.T.tocsr()  # same pattern every tick: its data is a permutation of Ah's
+        self._tperm = sp.csc_matrix((np.arange(self.Ah.nnz, dtype=float), self.Ah.indices, self.Ah.indptr),
+                                    shape=A.shape).T.tocsr().data.astype(np.intp)
+        self.lh, self.uh = self.rf * l, self.rf * u
+        self.eps, self.max_iter = eps, max_iter
+        self.solver = osqp.OSQP()
+        self.solver.setup(P=sp.diags(self.Ph, format="csc"), q=np.zeros(A.shape[1]), A=self.Ah, l=self.lh,
+                          u=self.uh, eps_abs=eps, eps_rel=eps, max_iter=max_iter, polishing=False, scaling=0,
+                          warm_starting=True, verbose=False)
+
+    def update(self, Ax=None, l=None, u=None):
+        kw = {}
+        if Ax is not None:
+            self.Ah.data[:] = Ax * self.af
+            self.AhT.data[:] = self.Ah.data[self._tperm]
+            kw["Ax"] = self.Ah.data
+        if l is not None:
+            self.lh = self.rf * l
+            kw["l"] = self.lh
+        if u is not None:
+            self.uh = self.rf * u
+            kw["u"] = self.uh
+        self.solver.update(**kw)
+
+    def warm_start(self, xy):
+        self.solver.warm_start(x=xy[0], y=xy[1])
+
+    def _support(self, y, lo, hi, with_P: bool) -> float:
+        fu, fl = np.isfinite(self.uh), np.isfinite(self.lh)
+        yp = np.where(fu, np.maximum(y, 0.0), 0.0)
+        ym = np.where(fl, np.maximum(-y, 0.0), 0.0)
+        c = self.AhT @ (yp - ym)
+        if with_P:
+            p = self.Ph
+            zs = np.where(p > 0, np.clip(-c / np.where(p > 0, p, 1.0), lo, hi), np.where(c > 0, lo, hi))
+            val = float(np.dot(0.5 * p * zs + c, zs))
+        else:
+            val = float(np.sum(np.minimum(c * lo, c * hi)))
+        return val - float(np.dot(yp, np.where(fu, self.uh, 0.0))) + float(np.dot(ym, np.where(fl, self.lh, 0.0)))
+
+    def solve(self, col_lo, col_hi) -> QPOut:
+        """Solve; col_lo / col_hi: the column box (original units), finite.  The bound comes
+        from whatever multiplier OSQP ends with (valid for any y), also at max_iter."""
+        res = self.solver.solve(raise_error=False)
+        st = int(res.info.status_val)
+        lo, hi = col_lo / self.cf, col_hi / self.cf
+        it = int(res.info.iter)
+        if st in _INFEASIBLE and self._support(np.array(res.prim_inf_cert), lo, hi, False) > 0:
+            return QPOut("infeasible", np.nan, np.inf, None, it)
+        y = np.array(res.y)
+        lb = self.c * self._support(y, lo, hi, True) if np.all(np.isfinite(y)) else 0.0
+        lb = max(0.0, lb) if np.isfinite(lb) else 0.0
+        if st == _SOLVED:
+            z = np.array(res.x) * self.cf
+            cost = float(0.5 * np.dot(self.Pd * z, z))
+            return QPOut("optimal", cost, min(lb, cost), z, it, (np.array(res.x), y))
+        xy = (np.array(res.x), y) if np.all(np.isfinite(res.x)) and np.all(np.isfinite(y)) else None
+        return QPOut("failed", np.nan, lb, None, it, xy)
+
+    def refine(self, col_lo, col_hi, eps=REFINE_EPS) -> QPOut:
+        """The same QP solved tightly: OSQP at eps (warm), and if it does not converge within
+        REFINE_MAX_ITER, Clarabel (interior point) with its multipliers for the bound."""
+        self.solver.update_settings(eps_abs=eps, eps_rel=eps, max_iter=REFINE_MAX_ITER)
+        try:
+            out = self.solve(col_lo, col_hi)
+        finally:
+            self.solver.update_settings(eps_abs=self.eps, eps_rel=self.eps, max_iter=self.max_iter)
+        if out.status == "failed":
+            out2 = self.clarabel(col_lo, col_hi)
+            if out2.status != "failed":
+                out2.iterations += out.iterations
+                return out2
+        return out
+
+    def clarabel(self, col_lo, col_hi) -> QPOut:
+        """Clarabel on the same scaled QP; its cone multipliers become OSQP's y for the bound."""
+        import clarabel
+
+        A, l, u = self.Ah, self.lh, self.uh
+        eq = np.isfinite(l) & np.isfinite(u) & (l == u)
+        up = np.isfinite(u) & ~eq
+        lw = np.isfinite(l) & ~eq
+        Acl = sp.vstack([A[eq], A[up], -A[lw]], format="csc")
+        b = np.concatenate([u[eq], u[up], -l[lw]])
+        cones = [clarabel.ZeroConeT(int(eq.sum())), clarabel.NonnegativeConeT(int(up.sum() + lw.sum()))]
+        st = clarabel.DefaultSettings()
+        st.verbose = False
+        sol = clarabel.DefaultSolver(sp.diags(self.Ph, format="csc"), np.zeros(A.shape[1]), Acl, b, cones, st).solve()
+        lo, hi = col_lo / self.cf, col_hi / self.cf
+        zc = np.array(sol.z)
+        ne, nu = int(eq.sum()), int(up.sum())
+        y = np.zeros(A.shape[0])
+        y[eq] = zc[:ne]
+        y[up] += zc[ne:ne + nu]
+        y[lw] -= zc[ne + nu:]
+        if sol.status == clarabel.SolverStatus.Solved:
+            x = np.array(sol.x)
+            z = x * self.cf
+            cost = float(0.5 * np.dot(self.Pd * z, z))
+            lb = max(0.0, self.c * self._support(y, lo, hi, True))
+            self.solver.warm_start(x=x, y=y)
+            return QPOut("optimal", cost, min(lb, cost), z, int(sol.iterations), (x, y))
+        if sol.status == clarabel.SolverStatus.PrimalInfeasible and self._support(y, lo, hi, False) > 0:
+            return QPOut("infeasible", np.nan, np.inf, None, int(sol.iterations))
+        return QPOut("failed", np.nan, 0.0, None, int(sol.iterations))
+
+
+# --------------------------------------------------------------------------- search
+@dataclass
+class BnBResult:
+    status: str  # "optimal" (proven to gap_rel), "limit" (node/time limit), "infeasible"
+    cost: float
+    z: np.ndarray | None  # [x_bar, u_bar] of the optimum (6N)
+    schedule: tuple | None  # mode per step
+    bound: float  # certified lower bound of the MIQP optimum
+    gap: float  # (cost - bound) / cost
+    nodes: int  # QPs solved (leaves, relaxations, refinements)
+    leaves: int
+    solve_time_s: float
+    pruned_first_step: int = 0
+    refined: int = 0  # tight re-solves (uncertified leaves, the final answer)
+    seed_costs: dict = field(default_factory=dict)  # seed label -> its leaf cost
+
+    @property
+    def ok(self) -> bool:
+        return self.z is not None
+
+
+def _solver_for(q, max_iter=OSQP_MAX_ITER) -> ScaledOSQP:
+    return ScaledOSQP(q.P_diag, q.A(), q.l, q.u, q.row_unit, q.col_unit, q.cost_unit, max_iter=max_iter)
+
+
+class _Leaf:
+    """Small engine: one schedule's FOM QP (QPTemplate) with its own OSQP workspace."""
+
+    def __init__(self, t: QPTemplate):
+        self.t = t
+        u = t.units()
+        self.P_diag, self.row_unit, self.col_unit, self.cost_unit = t.P.diagonal(), u.row, u.col, u.cost
+        self.solver = None
+
+    def A(self):
+        return self.t.A()
+
+    @property
+    def l(self):
+        return self.t.l
+
+    @property
+    def u(self):
+        return self.t.u
+
+
+class BnBSolver:
+    """The exact blocked / unblocked MIQP of one tick on a filled HorizonData."""
+
+    def __init__(self, settings: MPCSettings, data: HorizonData, blocks, *, time_limit_s: float = 10.0,
+                 node_limit: int = 100000, gap_rel: float = 1e-6, engine: str | None = None):
+        if data.N != settings.N or sum(blocks) != settings.N:
+            raise ValueError(f"blocks {list(blocks)} and HorizonData N = {data.N} must match N = {settings.N}")
+        self.settings, self.data, self.blocks = settings, data, tuple(int(b) for b in blocks)
+        self.nb, self.N = len(self.blocks), settings.N
+        self.time_limit_s, self.node_limit, self.gap_rel = float(time_limit_s), int(node_limit), float(gap_rel)
+        self.engine = engine or ("small" if NMODES ** self.nb <= SMALL_TREE else "universal")
+        if self.engine not in ("small", "universal"):
+            raise ValueError(f"engine must be 'small' or 'universal', got {self.engine!r}")
+        # branching order: longest block first (the tail of [1, 1, N-2]), then in time
+        self.order = tuple(sorted(range(self.nb), key=lambda b: (-self.blocks[b], b)))
+        self._rindex = _ReachIndex(data)
+        self._src = np.zeros(data.buf.size + 2 * NX * self.N)
+        # first-step feasibility of each mode at step 0 (the all-j templates decide it)
+        self._fs_templates = [QPTemplate((m,) * self.N, settings, data) for m in range(NMODES)]
+        self._fs_group = TemplateGroup(self._fs_templates)
+        self._fs = FirstStepCheck(self._fs_templates, self._fs_group)
+        self._nodes: dict = {}  # small engine: node key -> [NodeQP, ScaledOSQP]
+        self._leaves: dict = {}  # small engine: block modes -> _Leaf
+        if self.engine == "small":
+            for bm in itertools.product(range(NMODES), repeat=self.nb):
+                self._leaves[bm] = _Leaf(QPTemplate(expand(bm, self.blocks), settings, data))
+            self._leaf_group = TemplateGroup([v.t for v in self._leaves.values()])
+            # every QP is set up here, on the pattern (numbers come with the first tick), so
+            # the first tick costs what the others do: the leaves and the first level's nodes
+            for v in self._leaves.values():
+                v.solver = _solver_for(v)
+            if NMODES ** (self.nb - 1) > LEAF_EXPAND:
+                for m in range(NMODES):
+                    key = tuple(m if b == self.order[0] else None for b in range(self.nb))
+                    q = NodeQP(key, self.blocks, settings, data)
+                    self._nodes[key] = [q, _solver_for(q, NODE_MAX_ITER)]
+        else:
+            self._uqp = NodeQP((None,) * self.nb, self.blocks, settings, data)
+            self._usolver = _solver_for(self._uqp, UNIVERSAL_MAX_ITER)
+        self.last_schedule: tuple | None = None  # block modes of the last optimum (for the shifted seed)
+        self._deadline: float | None = None
+
+    # ------------------------------------------------------------ per tick numbers
+    def _fill(self):
+        lo, hi = reach_box(self.data, self.settings, self._rindex)
+        nbuf, N = self.data.buf.size, self.N
+        self._src[:nbuf] = self.data.buf
+        self._src[nbuf:nbuf + lo.size] = lo.ravel()
+        self._src[nbuf + lo.size:] = hi.ravel()
+        us = self.data.block("us").reshape(N, NU)
+        self.zlo = np.concatenate([lo.ravel(), (self.settings.u_lower[None, :] - us).ravel()])
+        self.zhi = np.concatenate([hi.ravel(), (self.settings.u_upper[None, :] - us).ravel()])
+
+    def col_box(self, q, key=None):
+        """(lo, hi) of every column of a NodeQP (or leaf) at a node fixing the weights in key."""
+        if isinstance(q, _Leaf):
+            return self.zlo, self.zhi
+        lo = np.concatenate([self.zlo, np.minimum(self.zlo[q.copy_of], 0.0), np.zeros(q.n_lam)])
+        hi = np.concatenate([self.zhi, np.maximum(self.zhi[q.copy_of], 0.0), np.ones(q.n_lam)])
+        if key is not None:
+            for b, m in enumerate(key):
+                if m is not None and (b, 0) in q.lam_col:
+                    for j in range(NMODES):
+                        lo[q.lam_col[(b, j)]] = hi[q.lam_col[(b, j)]] = float(j == m)
+        return lo, hi
+
+    def _solve_small(self, key, leaf: bool, refine=False) -> QPOut:
+        if leaf:
+            q = self._leaves[key]
+            if not refine:
+                q.solver.update(q.t.Ax, q.t.l, q.t.u)
+            s = q.solver
+        else:
+            entry = self._nodes.get(key)
+            if entry is None:  # deeper levels of trees with more blocks: set up on first use
+                q = NodeQP(key, self.blocks, self.settings, self.data)
+                entry = self._nodes[key] = [q, _solver_for(q, NODE_MAX_ITER)]
+            entry[0].update(self._src)
+            entry[1].update(entry[0].Ax, entry[0].l, entry[0].u)
+            q, s = entry
+        lo, hi = self.col_box(q)
+        return self._refine_or_solve(s, lo, hi, refine)
+
+    @staticmethod
+    def _refine_or_solve(s, lo, hi, refine):
+        if refine is True:
+            return s.refine(lo, hi)
+        if refine:
+            return s.refine(lo, hi, eps=float(refine))
+        return s.solve(lo, hi)
+
+    def _solve_universal(self, key, warm, refine=False) -> QPOut:
+        q, s = self._uqp, self._usolver
+        l, u = q.l.copy(), q.u.copy()
+        for b, m in enumerate(key):
+            if m is not None:
+                for j in range(NMODES):
+                    l[q.lam_rows[(b, j)]] = u[q.lam_rows[(b, j)]] = float(j == m)
+        s.update(l=l, u=u)
+        if warm is not None:
+            s.warm_start(warm)
+        lo, hi = self.col_box(q, key)
+        return self._refine_or_solve(s, lo, hi, refine)
+
+    def _qp(self, key, leaf, warm=None, refine=False) -> QPOut:
+        if self._deadline is not None:  # one QP may not run past the tick's time limit
+            left = max(self._deadline - time.perf_counter(), 1e-4)
+            s = self._usolver if self.engine == "universal" else None
+            if s is not None:
+                s.solver.update_settings(time_limit=left)
+        if self.engine == "small":
+            return self._solve_small(key, leaf, refine)
+        return self._solve_universal(key, warm, refine)
+
+    def _skip_relaxation(self, key, inc_modes) -> bool:
+        """Small engine: a node whose fixed modes agree with the incumbent's schedule has a
+        bound <= J_inc (the incumbent is a point of it), and a node with at most
+        ``LEAF_EXPAND`` leaves below costs about as much to bound as to enumerate."""
+        if self.engine != "small":  # universal: every node is solved, its point warm-starts its children
+            return False
+        if inc_modes is not None and all(m is None or m == im for m, im in zip(key, inc_modes)):
+            return True
+        free = sum(1 for m in key if m is None)
+        return NMODES ** free <= LEAF_EXPAND
+
+    # ------------------------------------------------------------ search
+    def solve(self, seeds: dict | None = None, refine_final: bool = True) -> BnBResult:
+        """Seeds: {label: schedule (mode per step)}; those not constant over the blocks are
+        ignored.  The previous optimum, shifted by one step, is added.  refine_final: re-solve
+        every new incumbent's QP at eps 1e-9 at once (its cost, which prunes, and the plan
+        exact to ~1e-9); False only for experiments."""
+        t0 = time.perf_counter()
+        deadline = t0 + self.time_limit_s
+        self._deadline = deadline
+        self._fs_group.update(self.data)
+        fs_ok = self._fs.feasible()  # per mode at step 0
+        self._fill()
+        if self.engine == "small":
+            self._leaf_group.update(self.data)
+        else:
+            q = self._uqp
+            q.update(self._src)
+            self._usolver.update(Ax=q.Ax, l=q.l, u=q.u)
+        stats = {"nodes": 0, "leaves": 0, "fs": 0, "refined": 0}
+        inc = [np.inf, None, None]  # cost, z, block modes
+        leaf_lb: dict = {}  # block modes -> certified bound of the leaf (inf: infeasible)
+        seed_costs = {}
+
+        def over_limit():
+            return stats["nodes"] >= self.node_limit or time.perf_counter() > deadline
+
+        def take(bm, out):
+            if out.status == "optimal" and out.cost < inc[0]:
+                inc[:] = [out.cost, out.z[: (NX + NU) * self.N].copy(), bm]
+            leaf_lb[bm] = out.lb
+
+        def leaf(bm, warm=None) -> float:
+            if bm in leaf_lb:
+                return leaf_lb[bm]
+            if not fs_ok[bm[0]]:
+                stats["fs"] += 1
+                leaf_lb[bm] = np.inf
+                return np.inf
+            out = self._qp(bm, True, warm)
+            stats["nodes"] += 1
+            stats["leaves"] += 1
+            if refine_final and out.status == "optimal" and out.cost < inc[0]:
+                # a new incumbent: its cost prunes, so it must be exact (the first solve's point
+                # is feasible only to eps 1e-4 and its cost may lie below the optimum)
+                out = self._qp(bm, True, refine=True)
+                stats["nodes"] += 1
+                stats["refined"] += 1
+            take(bm, out)
+            return out.cost if out.status == "optimal" else np.inf
+
+        seed_list = dict(seeds or {})
+        if self.last_schedule is not None:
+            sh = shifted(expand(self.last_schedule, self.blocks), self.blocks)
+            if sh is not None:
+                seed_list["shifted"] = expand(sh, self.blocks)
+        for label, s in seed_list.items():
+            bm = to_blocks(tuple(int(MODES.index(m)) if isinstance(m, str) else int(m) for m in s), self.blocks)
+            if bm is not None:
+                seed_costs[label] = leaf(bm)
+
+        def threshold():  # a node whose bound is at least this cannot hold a better point
+            return inc[0] - self.gap_rel * inc[0] - GAP_ABS if np.isfinite(inc[0]) else np.inf
+
+        counter = itertools.count()
+        heap = [(0.0, 0, next(counter), (), None)]  # (bound, -depth, tie, prefix in branching order, warm)
+        limited = False
+        while heap and not limited:
+            lb, negd, _, pre, warm = heapq.heappop(heap)
+            if lb >= threshold():
+                continue
+            d = len(pre)
+            b = self.order[d]
+            for m in range(NMODES):
+                ch = pre + (m,)
+                if b == 0 and not fs_ok[m]:
+                    stats["fs"] += 1
+                    continue
+                key = [None] * self.nb
+                for i, mm in enumerate(ch):
+                    key[self.order[i]] = mm
+                key = tuple(key)
+                if len(ch) == self.nb and key in leaf_lb:
+                    continue
+                if over_limit():
+                    heapq.heappush(heap, (lb, -(d + 1), next(counter), ch, warm))
+                    limited = True
+                    continue
+                if len(ch) == self.nb:
+                    leaf(key, warm)
+                    continue
+                if self._skip_relaxation(key, inc[2]):
+                    # its bound cannot prune it (it holds the incumbent) or it costs about as
+                    # much as the few leaves below it: expand without solving it
+                    heapq.heappush(heap, (lb, -(d + 1), next(counter), ch, warm))
+                    continue
+                out = self._qp(key, False, warm)
+                stats["nodes"] += 1
+                clb = max(lb, out.lb)
+                if clb < threshold():
+                    heapq.heappush(heap, (clb, -(d + 1), next(counter), ch, out.xy if out.xy else warm))
+        # leaves whose certified bound does not clear the incumbent: re-solve tightly
+        # (until none is left: a refined leaf may become the incumbent and expose the old one)
+        refined: set = set()
+        while not limited:
+            todo = sorted((k for k, v in leaf_lb.items() if v < threshold() and k != inc[2] and k not in refined),
+                          key=leaf_lb.get)  # the most promising first: a better incumbent prunes the rest
+            if not todo:
+                break
+            for bm in todo:
+                if leaf_lb[bm] >= threshold():
+                    continue
+                if over_limit():
+                    limited = True
+                    break
+                # a moderate tolerance first: its bound usually clears the incumbent already
+                out = self._qp(bm, True, refine=MID_EPS)
+                if out.lb < threshold() and not over_limit():
+                    out = self._qp(bm, True, refine=True)
+                refined.add(bm)
+                stats["nodes"] += 1
+                stats["refined"] += 1
+                if out.status == "optimal" and out.cost < inc[0] and out.lb < out.cost * (1 - 1e-9):
+                    out = self._qp(bm, True, refine=True)  # a new incumbent: exact
+                take(bm, out)
+        dt = time.perf_counter() - t0
+        thr = threshold()
+        open_lb = min([h[0] for h in heap if h[0] < thr] + [v for k, v in leaf_lb.items() if k != inc[2] and v < thr],
+                      default=np.inf)
+        if inc[1] is None:
+            status = "limit" if limited or open_lb < np.inf else "infeasible"
+            return BnBResult(status, np.nan, None, None, open_lb, np.nan, stats["nodes"], stats["leaves"], dt,
+                             stats["fs"], stats["refined"], seed_costs)
+        J = inc[0]
+        bound = min(J, open_lb, leaf_lb.get(inc[2], J))
+        status = "optimal" if (not limited and open_lb == np.inf) else "limit"
+        gap = (J - bound) / J if J > 0 else 0.0
+        self.last_schedule = inc[2]
+        return BnBResult(status, J, inc[1], expand(inc[2], self.blocks), bound, gap, stats["nodes"],
+                         stats["leaves"], dt, stats["fs"], stats["refined"], seed_costs)

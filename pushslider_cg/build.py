@@ -1,0 +1,105 @@
+"""Build the compiled libraries of an installed package, and say where they are.
+
+    python -m pushslider_cg.build                  # the model library (compiled once per model)
+    python -m pushslider_cg.build --controller     # also the C Family-of-Modes controller
+    python -m pushslider_cg.build --path controller   # print one folder only (for scripts)
+
+The runtime builds the same on first use; this command does it ahead of time and prints
+the folders and the compile / link lines for your own C program (docs/embedding.md).
+Sources: the generated C shipped in the package ($PUSHSLIDER_CG_GENERATED overrides);
+libraries: the per-user cache ($PUSHSLIDER_CG_BUILD, else $XDG_CACHE_HOME/pushslider_cg or
+~/.cache/pushslider_cg, then one folder per model hash).  In a source checkout,
+`python build_codegen.py` regenerates the C from the model first (the developer's command).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from . import native
+
+WHAT = ("generated", "model", "controller")
+
+
+def model_link_line(gen: Path) -> str:
+    """Compiling a user's program together with the model sources."""
+    return f"cc -std=c99 -O2 -I{gen} my_loop.c {gen / 'pscg_model.c'} -lm"
+
+
+def controller_link_line(folder: Path) -> str:
+    """Linking a user's program against the C controller library (which also exports the
+    model functions)."""
+    return f"cc -std=c99 -O2 -I{folder} my_ctrl.c -L{folder} -lpscg_fom -Wl,-rpath,{folder} -pthread -lm"
+
+
+def build_model(force: bool = False) -> tuple[Path, str]:
+    """(library path, what happened)."""
+    if not force and native.library_is_current():
+        return native.library_path(), "up to date"
+    t0 = time.perf_counter()
+    lib = native.compile_library() if force else native.ensure_library()
+    return lib, f"compiled in {time.perf_counter() - t0:.1f} s"
+
+
+def build_controller(force: bool = False) -> tuple[Path, str]:
+    """(folder of the project-configuration C controller, what happened)."""
+    from . import controller_codegen  # imports osqp's code generation: only when asked
+
+    folder = controller_codegen.default_dir()
+    if force:
+        import shutil
+
+        shutil.rmtree(folder, ignore_errors=True)
+    from .families import paper_families
+    from .params import MPCSettings
+
+    settings = MPCSettings()
+    if controller_codegen.is_current(folder, settings, dict(paper_families(settings.N))):
+        return folder, "up to date"
+    t0 = time.perf_counter()
+    folder = controller_codegen.ensure()
+    return folder, f"generated and compiled in {time.perf_counter() - t0:.1f} s"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pushslider_cg.build", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--controller", action="store_true",
+                    help="also generate and compile the C controller (OSQP code generation, the project's settings)")
+    ap.add_argument("--rebuild", action="store_true", help="compile again even when up to date")
+    ap.add_argument("--path", choices=WHAT, default=None,
+                    help="print only this folder / file (building what it needs) and nothing else")
+    args = ap.parse_args(argv)
+    try:
+        gen = native.generated_dir()
+        sha = native.model_hash(gen)
+        if args.path == "generated":
+            print(gen)
+            return 0
+        lib, how = build_model(args.rebuild)
+        if args.path == "model":
+            print(lib)
+            return 0
+        ctrl = None
+        if args.controller or args.path == "controller":
+            ctrl, chow = build_controller(args.rebuild)
+            if args.path == "controller":
+                print(ctrl)
+                return 0
+    except (RuntimeError, OSError) as e:  # NativeBuildError, ControllerBuildError (RuntimeErrors), disk
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    print(f"generated sources  {gen}  (model sha256 {sha[:16]})")
+    print(f"model library      {lib}  ({how})")
+    print(f"  your program:    {model_link_line(gen)}")
+    if ctrl is not None:
+        print(f"C controller       {ctrl}  (libpscg_fom.so, pscg_fom.h; {chow})")
+        print(f"  your program:    {controller_link_line(ctrl)}")
+    print(f"cache root         {native.cache_root()}  (${native.ENV_BUILD} overrides)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,257 @@
+"""The track scenario: user references, made feasible, tracked in time.
+
+Independent checks: the nominal is re-integrated here with RK4 of the compiled sticking
+dynamics (not the planner's closed-form flow nor the optimisation's); the cone margin is
+read from the compiled linearisation's cone rows; the curves are checked on their own
+samples (closure, width, curvature by finite differences); the reported deviation against a
+distance computed here; the lag against a log shifted by a known time.
+"""
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from pushslider_cg import config as config_mod
+from pushslider_cg import native
+from pushslider_cg import references as refs
+from pushslider_cg.fom import FOMController
+from pushslider_cg.params import MPCSettings, SliderParams
+from pushslider_cg.plant import Plant
+from pushslider_cg.simulate import RunLog, Tick, run_closed_loop, summarize
+
+MPC = MPCSettings(v_t_max=0.3)
+
+
+def _stick_rk4(x, u, h, n=20):
+    """RK4 of the compiled sticking dynamics, all steps at once: x (4, K) -> (4, K) after h."""
+    K = x.shape[1]
+    f = native.load().fn["pscg_dynamics"].map(K)
+    s = np.tile(SliderParams().vector()[:, None], (1, K))
+    g = lambda x: np.asarray(f(x, u, s)[0])[:, 0::3]  # noqa: E731 - column 0 of each F: sticking
+    dt = h / n
+    for _ in range(n):
+        k1 = g(x)
+        k2 = g(x + dt / 2 * k1)
+        k3 = g(x + dt / 2 * k2)
+        k4 = g(x + dt * k3)
+        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x
+
+
+def _curvature(xy):
+    d1 = np.gradient(xy, axis=1)
+    d2 = np.gradient(d1, axis=1)
+    return np.abs(d1[0] * d2[1] - d1[1] * d2[0]) / np.hypot(*d1) ** 3
+
+
+def test_eight_closes_and_has_the_documented_size_and_radius():
+    ref = refs.analytic_reference("eight", 0.3, 0.05, 1)
+    assert np.hypot(*(ref.xy[:, -1] - ref.xy[:, 0])) < 1e-9  # closed (C is a zero of J0)
+    assert np.ptp(ref.xy[0]) == pytest.approx(0.3, rel=1e-6)  # size = the width across the lobes
+    r_min = 1 / _curvature(ref.xy).max()
+    assert r_min == pytest.approx(ref.length / (2 * math.pi * refs.EIGHT_C), rel=1e-3)
+    # it is a figure-eight: it crosses itself once, half way along each lobe pair, at x = 0
+    mid = ref.xy.shape[1] // 4
+    assert abs(ref.xy[0, mid]) < 1e-6 and abs(ref.xy[0, 3 * mid]) < 1e-6
+    np.testing.assert_allclose(ref.xy[:, mid], ref.xy[:, 3 * mid], atol=1e-6)
+    assert ref.duration == pytest.approx(ref.length / 0.05)
+
+
+def test_circle_and_ellipse_shapes():
+    c = refs.analytic_reference("circle", 0.3, 0.05, 2)
+    np.testing.assert_allclose(np.hypot(c.xy[0], c.xy[1] - 0.15), 0.15, atol=1e-12)
+    assert c.length == pytest.approx(2 * math.pi * 0.3, rel=1e-6)  # two laps
+    e = refs.analytic_reference("ellipse", [0.36, 0.3], 0.05, 1)
+    assert np.ptp(e.xy[0]) == pytest.approx(0.36) and np.ptp(e.xy[1]) == pytest.approx(0.3)
+
+
+@pytest.fixture(scope="module")
+def circle_plan():
+    ref = refs.analytic_reference("circle", 0.3, 0.08, 1)
+    return ref, refs.feasible_plan(ref, SliderParams(), MPC, 0.8)
+
+
+def test_feasible_nominal_satisfies_the_sticking_dynamics_and_bounds(circle_plan):
+    ref, fr = circle_plan
+    plan = fr.plan
+    x1 = _stick_rk4(plan.Xs[:, :-1], plan.Us, plan.h)
+    assert float(np.max(np.abs(x1 - plan.Xs[:, 1:]))) < 1e-9
+    U, X = plan.Us, plan.Xs
+    assert np.all(U[0] >= MPC.v_n_min - 1e-12) and np.all(U[0] <= 0.9 * MPC.v_n_max + 1e-12)
+    assert np.all(np.abs(U[1]) <= MPC.v_t_max + 1e-12) and np.all(X[3] == 0.0)
+    K = U.shape[1]
+    lin = native.load().fn["pscg_linearize"].map(K)
+    dyn = native.load().fn["pscg_dynamics"].map(K)
+    s = np.tile(SliderParams().vector()[:, None], (1, K))
+    G = np.asarray(lin(X[:, :-1], U, s, np.zeros((1, K)))[5])  # -h: >= 0 where a cone row holds
+    margin = (1 - 0.8) * np.asarray(dyn(X[:, :-1], U, s)[1])[0] * U[0]
+    assert np.all(G[0] >= margin - 1e-7) and np.all(G[1] >= margin - 1e-7)
+
+
+def test_feasible_circle_stays_on_the_reference(circle_plan):
+    ref, fr = circle_plan
+    tk = fr.plan.t[:fr.deviation_m.size]
+    d = np.hypot(*(fr.plan.Xs[:2, :tk.size] - ref.position(tk)))
+    np.testing.assert_allclose(fr.deviation_m, d, atol=1e-12)
+    assert fr.max_deviation_m < 1e-3 and fr.deviations == []
+
+
+def test_a_sharp_corner_is_reported_where_and_how_much(tmp_path):
+    p = tmp_path / "corner.csv"
+    p.write_text("x,y\n0,0\n0.3,0\n0.3,0.3\n")
+    ref = refs.load_waypoints(p, 0.05)
+    fr = refs.feasible_plan(ref, SliderParams(), MPC, 0.8)
+    assert len(fr.deviations) == 1
+    d = fr.deviations[0]
+    assert math.dist(d.xy, (0.3, 0.0)) < 0.01 and d.t_peak == pytest.approx(6.0, abs=0.2)
+    assert d.arc_length == pytest.approx(0.3, abs=0.01)
+    # the reported amount is the plan's distance from the reference at that time, measured here
+    k = int(round(d.t_peak / fr.plan.h))
+    assert d.max_m == pytest.approx(math.dist(fr.plan.Xs[:2, k], ref.position([d.t_peak])[:, 0]), rel=1e-9)
+    assert d.max_m > 0.005  # a 90 deg corner is far beyond the turning radius
+    # away from the corner the plan is back on the reference
+    assert fr.deviation_m[int(1.0 / fr.plan.h)] < 1e-3 and fr.deviation_m[int(11.0 / fr.plan.h)] < 1e-3
+
+
+def test_waypoint_timing_and_heading(tmp_path):
+    p = tmp_path / "w.csv"
+    p.write_text("x,y,theta_deg,t\n0,0,0,0\n0.1,0,0,1\n0.2,0,0,3\n")
+    ref = refs.load_waypoints(p, 0.05)
+    np.testing.assert_allclose(ref.position([0.5, 2.0]), [[0.05, 0.15], [0.0, 0.0]])
+    assert ref.heading([1.0])[0] == 0.0
+    q = tmp_path / "v.csv"
+    q.write_text("x,y\n0,0\n0.1,0\n0.1,0.1\n")  # without t: the speed sets the timing
+    assert refs.load_waypoints(q, 0.05).t[-1] == pytest.approx(4.0)
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("x,z\n0,0\n1,1\n", "missing column 'y'"),
+    ("x,y\n0,0\n0.1,nan\n", "row 3, column y is not a finite number ('nan')"),
+    ("x,y\n0,0\n0.1,abc\n", "row 3, column y is not a finite number ('abc')"),
+    ("x,y,t\n0,0,0\n0.1,0,2\n0.2,0,1\n", "t must increase strictly, but row 4 has t = 1 after t = 2"),
+    ("x,y\n0,0\n", "needs at least 2 waypoints"),
+    ("x,y,speed\n0,0,1\n1,0,1\n", "unknown column 'speed'"),
+])
+def test_bad_waypoint_files(tmp_path, text, needle):
+    p = tmp_path / "w.csv"
+    p.write_text(text)
+    with pytest.raises(ValueError, match=None) as e:
+        config_mod.RunConfig(scenario_name="track", scenario={"reference": "file", "path": str(p)}).validate()
+    assert needle in str(e.value) and "\n" not in str(e.value)
+
+
+def test_bad_files_on_the_command_line(tmp_path):
+    p = tmp_path / "w.csv"
+    p.write_text("x,y,t\n0,0,0\n0.1,0,0\n")
+    for path, needle in ((p, "t must increase strictly"), (tmp_path / "missing.csv", "not found")):
+        r = subprocess.run([sys.executable, "-m", "pushslider_cg.run", "--scenario", "track",
+                            "--set", 'scenario.reference="file"', "--set", f'scenario.path="{path}"',
+                            "--out", str(tmp_path / "o"), "--quiet"], capture_output=True, text=True, timeout=120)
+        lines = r.stderr.strip().splitlines()
+        assert r.returncode == 2 and len(lines) == 1 and needle in lines[0], r.stderr
+
+
+@pytest.mark.parametrize("kw, needle", [
+    ({"reference": "square"}, "unknown scenario.reference 'square'"),
+    ({"size": -0.1}, "scenario.size must be positive"),
+    ({"size": [0.3, 0.2]}, "scenario.size must be a number"),
+    ({"reference": "file"}, "scenario.path must name a waypoints CSV"),
+    ({"path": "w.csv"}, "scenario.path applies to reference = \"file\" only"),
+    ({"laps": 0}, "scenario.laps must be an integer >= 1"),
+    ({"speed": 0.095}, "scenario.speed (0.095 m/s) must lie within"),
+    ({"turn_fraction": 1.0}, "scenario.turn_fraction must lie in (0, 1)"),
+    ({"tolerance": 0}, "scenario.tolerance must be positive"),
+])
+def test_bad_track_settings(kw, needle):
+    with pytest.raises(ValueError) as e:
+        config_mod.RunConfig(scenario_name="track", scenario=kw).validate()
+    assert needle in str(e.value)
+
+
+def test_time_lag_is_measured():
+    """A driven path that runs exactly 0.3 s behind the reference has a lag of 0.3 s."""
+    from pushslider_cg.track import _lag
+
+    ref = refs.analytic_reference("circle", 0.3, 0.05, 1)
+    ts = np.arange(2.0, 15.0, 0.03)
+    xy = ref.position(ts - 0.3)
+    lag = _lag(ref, ts, np.vstack([xy, np.zeros((2, ts.size))]).T)
+    assert lag["median_s"] == pytest.approx(0.3, abs=0.006) and lag["max_abs_s"] == pytest.approx(0.3, abs=0.006)
+
+
+def test_circle_tracked_in_closed_loop_within_2mm():
+    cfg = config_mod.RunConfig(scenario_name="track", scenario={"reference": "circle", "size": 0.3}).validate()
+    sc = cfg.make_scenario()
+    log = run_closed_loop(sc, FOMController(cfg.model_params(), cfg.mpc_settings()), Plant(cfg.plant_params()))
+    s = summarize(log, sc, "fom", "osqp")
+    assert s["success"] and s["stop_code"] == "duration" and not s["contact_lost"], s["success_unmet"]
+    e = s["error_vs_reference"]
+    assert e["rms_m"] < 0.002 and e["max_m"] < 0.005
+    # the summary's errors, recomputed here from the ticks against the reference
+    ts = np.array([k.t for k in log.ticks])
+    xs = np.array([k.x for k in log.ticks])
+    late = ts >= 2.0
+    d = np.hypot(*(xs[late, :2].T - sc.ref.position(ts[late])))
+    assert e["max_m"] >= d.max() - 1e-12 and abs(s["time_lag_s"]["median_s"]) < 0.05
+    # the slider really went round: its heading turned through a full turn
+    assert np.ptp(np.unwrap(xs[:, 2])) > 2 * math.pi * 0.95
+
+
+def test_track_summary_fails_a_run_off_the_reference():
+    """The success rule: a log that stays at the start is far off the reference after 2 s."""
+    cfg = config_mod.RunConfig(scenario_name="track", scenario={"reference": "circle", "duration": 3.0}).validate()
+    sc = cfg.make_scenario()
+    sc.attach(cfg.model_params(), cfg.mpc_settings())
+    x0 = sc.initial_state()
+    sc.prepare(x0)
+    log = RunLog("track")
+    for k in range(100):
+        log.ticks.append(Tick(0.03 * k, x0.copy(), np.zeros(2), "M3", "stick", 1e-3, {}))
+    log.final_state, log.final_t = x0, 3.0
+    s = summarize(log, sc, "fom", "osqp")
+    assert not s["success"] and "max position error" in s["success_unmet"][0]
+
+
+def test_a_track_sweep_perturbs_in_time_and_aggregates_the_errors(tmp_path):
+    """The sweep's track branches: a perturbation at a drawn time, the track columns of the
+    rows, and the track part of the aggregate (from the rows)."""
+    import csv
+    import json
+
+    from pushslider_cg import sweep
+
+    out = tmp_path / "s"
+    args = ["--scenario", "track", "--runs", "2", "--seed", "4", "--workers", "1",
+            "--set", 'scenario.reference="circle"', "--set", "scenario.speed=0.08", "--set", "scenario.duration=5",
+            "--perturb-max", "0", "0.003", "3", "0", "--perturb-window", "3", "4",
+            "--mu-p-mismatch", "0.2", "--quiet", "--no-plot", "--out", str(out)]
+    assert sweep.main(args) == 0
+    conds = sweep.make_conditions(sweep.build_parser().parse_args(args))
+    sc = sweep.run_config({"scenario": {"reference": "circle"}, "plant": {}, "model": {}, "mpc": {}, "disturbance": {}},
+                          "track", conds[0], {}).make_scenario()
+    assert sc.perturb_at_s == conds[0]["perturb_at_s"] and 3.0 <= sc.perturb_at_s <= 4.0
+    assert list(sc.perturbation) == conds[0]["perturb"]
+    rows = list(csv.DictReader((out / "runs.csv").open()))
+    assert len(rows) == 2 and all(r["error"] == "" for r in rows)
+    for r in rows:
+        assert float(r["track_rms_mm"]) <= float(r["track_max_mm"])
+        assert (r["success"] == "True") == (float(r["track_max_mm"]) < 5.0 and r["contact_lost"] == "False")
+    agg = json.loads((out / "aggregate.json").read_text())
+    assert agg["track"]["max_mm"]["max"] == pytest.approx(max(float(r["track_max_mm"]) for r in rows), rel=1e-5)
+
+
+def test_file_heading_is_followed_where_feasible_and_reported_where_not(tmp_path):
+    """A straight push keeps the heading along the path: theta_deg = 0 along +x is followed;
+    theta_deg = 20 along +x is not possible while sticking and shows as a heading deviation."""
+    for theta, feasible in ((0.0, True), (20.0, False)):
+        p = tmp_path / f"h{theta:g}.csv"
+        p.write_text("x,y,theta_deg\n" + "".join(f"{0.02 * i:.3f},0,{theta}\n" for i in range(11)))
+        fr = refs.feasible_plan(refs.load_waypoints(p, 0.05), SliderParams(), MPC, 0.8)
+        hd = np.degrees(np.abs(fr.plan.Xs[2, :fr.deviation_m.size] - math.radians(theta)))  # measured here
+        np.testing.assert_allclose(fr.heading_deviation_deg, hd, atol=1e-9)
+        if feasible:
+            assert hd.max() < 0.1 and fr.max_deviation_m < 5e-4  # (the stop falls between two samples)
+        else:
+            assert hd.max() > 5.0 or fr.max_deviation_m > 0.005
