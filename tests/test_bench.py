@@ -4,9 +4,12 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 REPO = Path(__file__).resolve().parent.parent
 
 
+@pytest.mark.slow
 def test_bench_reports_every_part_as_json(tmp_path):
     out = tmp_path / "b.json"
     p = subprocess.run([sys.executable, "-m", "pushslider_cg.bench", "--scenarios", "line", "--solvers",

@@ -207,6 +207,7 @@ def test_reach_box_holds_every_schedule_trajectory():
                 assert np.all(x >= lo - 1e-7) and np.all(x <= hi + 1e-7)
 
 
+@pytest.mark.slow
 def test_limits_are_respected_and_reported():
     N = 10
     s, fom, solver = _setup(N, (1,) * N, node_limit=5)

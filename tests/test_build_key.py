@@ -26,6 +26,7 @@ def perturbed_tick(settings):
     return Xs[:, 0] + np.array([0.0, 0.006, np.radians(8.0), 0.003]), Xs, Us
 
 
+@pytest.mark.slow
 def test_a_changed_cost_makes_the_build_stale_and_the_rebuild_solves_the_new_qp(tmp_path, monkeypatch):
     settings = MPCSettings()
     fam = paper_families(settings.N)

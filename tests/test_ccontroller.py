@@ -239,6 +239,7 @@ def test_errors_are_reported(runs):
                              ctypes.byref(r)) == -6
 
 
+@pytest.mark.slow
 @needs_valgrind
 def test_valgrind_finds_no_errors_or_leaks_in_the_harness(runs, harness, tmp_path):
     settings, ticks, _ = runs["line"]
@@ -258,6 +259,7 @@ def worker_solves(text: str) -> int:
     return int(m.group(1))
 
 
+@pytest.mark.slow
 @needs_valgrind
 def test_helgrind_finds_no_race_with_worker_threads(runs, harness, tmp_path):
     """The families solved concurrently: helgrind (happens-before) reports no race, and the
@@ -277,6 +279,7 @@ def as_bits(a):
     return a.view(np.int64) if a.dtype == np.float64 else a
 
 
+@pytest.mark.slow
 def test_parallel_ticks_are_bit_identical_to_serial(runs, harness, tmp_path):
     """n_threads 2 and 3 reproduce every replayed tick of the serial controller bit for bit
     (u, costs, statuses, iterations, polish, the final plan), through ctypes and through the
@@ -356,6 +359,7 @@ def test_thread_count_is_validated_and_the_pool_is_released(runs):
         gc.enable()
 
 
+@pytest.mark.slow
 def test_c_tick_time_next_to_the_python_tick_time(runs, harness, tmp_path):
     """Same ticks, same run: the C tick (in C, clock_gettime; n_threads 1 and 2) and
     FOMController.control.  Recorded, not asserted (machine-dependent)."""

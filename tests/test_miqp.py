@@ -165,6 +165,7 @@ def _family_z(ref: FOMController, fam: str):
     return r.z
 
 
+@pytest.mark.slow
 @needs_bonmin
 def test_miqp_is_at_most_the_best_family(setup):
     """Each representable family is a feasible point of the MIQP, so the MIQP optimum is
@@ -192,6 +193,7 @@ def test_miqp_is_at_most_the_best_family(setup):
     assert max(abs(g) for g in gaps) <= 1e-5, gaps
 
 
+@pytest.mark.slow
 @needs_bonmin
 def test_cutoff_keeps_the_optimum():
     """With the FOM cutoff (the default) the MIQP finds the same optimum as without."""
@@ -236,6 +238,7 @@ def test_default_miqp_closed_loop_recovers_from_the_papers_perturbation():
     assert ctl.miqp_fallbacks == 0
 
 
+@pytest.mark.slow
 @needs_bonmin
 def test_closed_loop_line_stabilises():
     """MIQP MPC (N = 10, blocks 1, 9: 9 schedules) in closed loop: the perturbation (early, so

@@ -94,6 +94,7 @@ def test_route_around_obstacles_is_clear_at_every_sample(field_route):
     assert len(plan.goal_times) == len(POSES) and plan.via_points  # the detours are not goals
 
 
+@pytest.mark.slow
 def test_poses_through_the_field_in_closed_loop():
     cfg = config_mod.RunConfig(scenario_name="poses", scenario={"poses": POSES, "obstacles": FIELD,
                                                                 "margin": 0.01}).validate()
@@ -124,6 +125,7 @@ def _cli(args, tmp_path):
                            "--no-plots"], capture_output=True, text=True, timeout=120)
 
 
+@pytest.mark.slow
 def test_no_route_is_reported_in_one_line_before_the_run(tmp_path):
     """A pose walled in by obstacles: no route, one line, exit 2, nothing run."""
     ring = [[0.4 + 0.13 * math.cos(a), 0.13 * math.sin(a), 0.045] for a in np.arange(8) * math.pi / 4]

@@ -51,6 +51,7 @@ def test_paper_targets_reached_at_2mm(paper_targets):
     assert dev.max() < 1e-3
 
 
+@pytest.mark.slow
 def test_poses_with_sharp_turns_reached_within_2mm_2deg():
     poses = [[0.25, 0.0, 90.0], [0.1, 0.15, 180.0], [0.0, 0.0, -90.0]]  # turns of 90, 90 and 90+ deg
     sc, log, s = _run("poses", poses=poses)

@@ -21,6 +21,7 @@ def deterministic(path):
     return [{k: v for k, v in r.items() if k not in sweep.TIMING_FIELDS} for r in rows]
 
 
+@pytest.mark.slow
 def test_sweep_in_two_workers_matches_one_worker_and_writes_everything(tmp_path, capsys):
     p = subprocess.run([sys.executable, "-m", "pushslider_cg.sweep", *SHORT, "--workers", "2",
                         "--out", str(tmp_path / "two")], capture_output=True, text=True, cwd=REPO)

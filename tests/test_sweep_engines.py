@@ -19,6 +19,9 @@ N = 16  # runs of the reference sweep; smaller sweeps are its first runs (run i'
 TINY = ["--seed", "5", "--set", "scenario.duration=2.4", "--perturb-max", "0", "0.01", "15", "0.005",
         "--noise-std", "0", "0.0003", "0.3", "0", "--quiet", "--no-plot"]
 
+pytestmark = pytest.mark.slow  # starts interpreters and Dask clusters: ~50 s
+
+
 
 def deterministic(path: Path) -> list[dict]:
     """Every column but the wall times, in file order."""
