@@ -120,6 +120,7 @@ class LineScenario:
         return False
 
 
+@dataclass(eq=False)
 class _GoalScenario:
     """Shared by ``targets`` and ``poses``: a list of goals, reached in order.
 
@@ -138,6 +139,22 @@ class _GoalScenario:
     tolerance, with the "paper" reference (which switches goals there) on entering it.
     The last goal of the "path" reference counts when the slider is within them at rest.
     """
+
+    # the settings shared by targets and poses ([scenario] keys; units in the names or m, s, deg)
+    velocity: float = 0.05
+    tolerance: float = 0.002
+    angle_tolerance_deg: float = 2.0  # poses only
+    duration: float = 90.0
+    x0: tuple = (0.0, 0.0, 0.0, 0.0)
+    perturbation: tuple = (0.0, 0.0, 0.0, 0.0)  # [x m, y m, theta deg, p_y m], applied once
+    perturb_at_s: float = 0.0  # when (ignored while the perturbation is zero)
+    reference: str = "path"
+    turn_fraction: float = 0.6
+    approach_length: float = 0.03
+    replan_distance: float = 0.03
+    replan_angle_deg: float = 45.0
+    obstacles: tuple = ()  # [[x m, y m, r m], ...] circles the footprint keeps clear of (obstacles.py)
+    margin: float = 0.0  # m, extra clearance of the planned route
 
     with_heading = False
 
@@ -348,20 +365,6 @@ class TargetsScenario(_GoalScenario):
 
     name: str = "targets"
     targets: tuple = ((0.23, -0.11), (0.23, 0.11), (0.3, 0.08))
-    velocity: float = 0.05
-    tolerance: float = 0.002
-    angle_tolerance_deg: float = 2.0  # unused for points
-    duration: float = 90.0
-    x0: tuple = (0.0, 0.0, 0.0, 0.0)
-    perturbation: tuple = (0.0, 0.0, 0.0, 0.0)  # [x m, y m, theta deg, p_y m], applied once
-    perturb_at_s: float = 0.0  # when (ignored while the perturbation is zero)
-    reference: str = "path"
-    turn_fraction: float = 0.6
-    approach_length: float = 0.03
-    replan_distance: float = 0.03
-    replan_angle_deg: float = 45.0
-    obstacles: tuple = ()  # [[x m, y m, r m], ...] circles the footprint keeps clear of (obstacles.py)
-    margin: float = 0.0  # m, extra clearance of the planned route
 
     def __post_init__(self):
         self.goals = check_goals(self.targets, "scenario.targets", with_heading=False)
@@ -374,27 +377,15 @@ class PosesScenario(_GoalScenario):
     """Poses [x m, y m, theta_deg] to pass through in turn, at rest at the last; see _GoalScenario."""
 
     name: str = "poses"
-    poses: tuple = ((0.25, 0.0, 90.0), (0.1, 0.15, 180.0), (0.0, 0.0, -90.0))
-    velocity: float = 0.05
-    tolerance: float = 0.002
-    angle_tolerance_deg: float = 2.0
+    # heading changes of 120, 140 and 145 deg from the start and between the poses
+    poses: tuple = ((0.3, 0.0, 120.0), (0.0, 0.2, -100.0), (0.25, 0.3, 45.0))
     duration: float = 150.0
-    x0: tuple = (0.0, 0.0, 0.0, 0.0)
-    perturbation: tuple = (0.0, 0.0, 0.0, 0.0)
-    perturb_at_s: float = 0.0
-    reference: str = "path"
-    turn_fraction: float = 0.6
-    approach_length: float = 0.03
-    replan_distance: float = 0.03
-    replan_angle_deg: float = 45.0
-    obstacles: tuple = ()  # [[x m, y m, r m], ...] circles the footprint keeps clear of (obstacles.py)
-    margin: float = 0.0  # m, extra clearance of the planned route
 
     with_heading = True
 
     def __post_init__(self):
         self.goals = check_goals(self.poses, "scenario.poses", with_heading=True)
-        self.poses = tuple((g.xy[0], g.xy[1], math.degrees(g.theta)) for g in self.goals)
+        self.poses = tuple((g.xy[0], g.xy[1], round(math.degrees(g.theta), 9)) for g in self.goals)
         self._validate_common()
 
 

@@ -168,3 +168,23 @@ def solve_qp(P, A, lo, up):
         return None
     z = np.array(sol.x)
     return z, float(0.5 * z @ P @ z)
+
+
+def stick_rk4(x, u, h, n=20):
+    """RK4 of the compiled sticking dynamics, all steps at once: x (4, K) -> (4, K) after h,
+    under inputs u (2, K) held over h (the check of every planned nominal)."""
+    from pushslider_cg import native
+    from pushslider_cg.params import SliderParams
+
+    K = x.shape[1]
+    f = native.load().fn["pscg_dynamics"].map(K)
+    s = np.tile(SliderParams().vector()[:, None], (1, K))
+    g = lambda x: np.asarray(f(x, u, s)[0])[:, 0::3]  # noqa: E731 - column 0 of each F: sticking
+    dt = h / n
+    for _ in range(n):
+        k1 = g(x)
+        k2 = g(x + dt / 2 * k1)
+        k3 = g(x + dt / 2 * k2)
+        k4 = g(x + dt * k3)
+        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x

@@ -175,16 +175,21 @@ def test_leaf_of_the_node_qp_is_the_schedule_qp():
         for _ in range(3):
             sched = tuple(int(m) for m in rng.choice(NMODES, N, p=[0.7, 0.15, 0.15]))
             out = uni._solve_universal(sched, None, refine=True)
-            t = QPTemplate(sched, s, fom.data)
-            t.update(fom.data)
-            cl = make_solver("clarabel")
-            cl.setup(t.P, t.q, t.A(), t.l, t.u)
-            r = cl.solve()
+            r = _schedule_qp_by_clarabel(sched, s, fom.data)
             if r.ok:
                 assert out.status == "optimal" and out.cost == pytest.approx(r.cost, rel=1e-6, abs=1e-12)
                 assert out.lb <= r.cost * (1 + 1e-9) + 1e-15
             else:
                 assert out.status != "optimal"
+
+
+def _schedule_qp_by_clarabel(sched, settings, data):
+    """One schedule's QP at this tick's data, solved by Clarabel (the exact reference)."""
+    t = QPTemplate(sched, settings, data)
+    t.update(data)
+    cl = make_solver("clarabel")
+    cl.setup(t.P, t.q, t.A(), t.l, t.u)
+    return cl.solve()
 
 
 def test_reach_box_holds_every_schedule_trajectory():
@@ -197,11 +202,7 @@ def test_reach_box_holds_every_schedule_trajectory():
         lo, hi = bnb.reach_box(fom.data, s)
         for _ in range(8):
             sched = tuple(int(m) for m in rng.integers(0, NMODES, N))
-            t = QPTemplate(sched, s, fom.data)
-            t.update(fom.data)
-            cl = make_solver("clarabel")
-            cl.setup(t.P, t.q, t.A(), t.l, t.u)
-            r = cl.solve()
+            r = _schedule_qp_by_clarabel(sched, s, fom.data)
             if r.ok:
                 x = r.z[: 4 * N].reshape(N, 4)
                 assert np.all(x >= lo - 1e-7) and np.all(x <= hi + 1e-7)

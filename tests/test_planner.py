@@ -14,23 +14,9 @@ from pushslider_cg.params import MPCSettings, SliderParams
 from pushslider_cg.planner import PlannerSettings, PlanningError, check_goals, dubins_lengths, plan_path, primitives
 from pushslider_cg.tracking import PathTracker
 
+from independent import stick_rk4 as _stick_rk4
+
 MPC = MPCSettings(v_t_max=0.3)
-
-
-def _stick_rk4(x, u, h, n=20):
-    """RK4 of the compiled sticking dynamics, all steps at once: x (4, K) -> (4, K) after h."""
-    K = x.shape[1]
-    f = native.load().fn["pscg_dynamics"].map(K)
-    s = np.tile(SliderParams().vector()[:, None], (1, K))
-    g = lambda x: np.asarray(f(x, u, s)[0])[:, 0::3]  # noqa: E731 - column 0 of each F: sticking
-    dt = h / n
-    for _ in range(n):
-        k1 = g(x)
-        k2 = g(x + dt / 2 * k1)
-        k3 = g(x + dt / 2 * k2)
-        k4 = g(x + dt * k3)
-        x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return x
 
 
 CASES = {

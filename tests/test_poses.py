@@ -53,7 +53,7 @@ def test_paper_targets_reached_at_2mm(paper_targets):
 
 @pytest.mark.slow
 def test_poses_with_sharp_turns_reached_within_2mm_2deg():
-    poses = [[0.25, 0.0, 90.0], [0.1, 0.15, 180.0], [0.0, 0.0, -90.0]]  # turns of 90, 90 and 90+ deg
+    poses = [[0.3, 0.0, 120.0], [0.0, 0.2, -100.0], [0.25, 0.3, 45.0]]  # heading changes 120, 140, 145 deg
     sc, log, s = _run("poses", poses=poses)
     _assert_arrived(s, 0.002, 2.0)
     assert s["final_error"]["angle_deg"] < 2.0
