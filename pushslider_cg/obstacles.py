@@ -207,8 +207,9 @@ def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: flo
     if hit is not None and strict:
         where = f" (the best route found still comes within the margin of obstacle {hit[1]} " \
                 f"{list(obstacles[hit[1]])} at t = {hit[0]:.1f} s)"
-        raise PlanningError(f"no collision-free route through the goals with margin {margin * 1e3:g} mm "
-                            f"(searched {tried} detour via point(s) of at most {MAX_DETOURS}){where}")
+        raise PlanningError(f"no collision-free route through the goals with margin {margin * 1e3:g} mm found "
+                            f"(searched {tried} detour via point(s) of at most {MAX_DETOURS}; the search is "
+                            f"local: a route around the whole field may need goals placed as via points){where}")
     best.goal_times = [t for t, g in zip(best.goal_times, is_goal) if g]
     best.headings = [hd for hd, g in zip(best.headings, is_goal) if g]
     best.via_points = [list(g.xy) for g, real in zip(seq, is_goal) if not real]
