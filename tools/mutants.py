@@ -229,7 +229,9 @@ def env_for(root: Path, build: Path) -> dict:
 def pytest(root: Path, env: dict, args: list, timeout: float) -> tuple[int, str, float]:
     t0 = time.perf_counter()
     try:
-        p = subprocess.run([PY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-rfE", *args], cwd=root, env=env,
+        # every test, the slow ones too (the default run leaves them out; some catch mutants)
+        p = subprocess.run([PY, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-rfE", "-m", "slow or not slow", *args],
+                           cwd=root, env=env,
                            capture_output=True, text=True, timeout=timeout)
         out, rc = p.stdout + p.stderr, p.returncode
     except subprocess.TimeoutExpired as e:
