@@ -82,9 +82,9 @@ class RunConfig:
 
     def mpc_settings(self) -> MPCSettings:
         d = dict(_SCENARIO_MPC_DEFAULTS.get(self.scenario_name, {}))
-        if self.scenario_name in ("targets", "poses") and self.scenario.get("reference", "path") == "path":
-            d.update(PATH_TRACKING_WEIGHTS)
-        if self.scenario_name == "track":  # a planned reference too, through every direction
+        planned = self.scenario_name == "track" or (  # track: a planned reference too
+            self.scenario_name in ("targets", "poses") and self.scenario.get("reference", "path") == "path")
+        if planned:
             d.update(PATH_TRACKING_WEIGHTS)
         d.update(self.mpc)
         return settings_from_dict(MPCSettings, d, "mpc")

@@ -288,10 +288,6 @@ class Plan:
     plan_time_s: float = 0.0
     headings: list = field(default_factory=list)  # chosen heading at each goal, rad
 
-    @property
-    def duration(self) -> float:
-        return self.t_end
-
     def state_at(self, tau) -> np.ndarray:
         """Nominal states (4, n) at times tau (n,), s: the exact flow within each step."""
         tau = np.clip(np.atleast_1d(np.asarray(tau, float)), 0.0, self.t[-1])
@@ -304,6 +300,19 @@ class Plan:
         tau = np.clip(np.atleast_1d(np.asarray(tau, float)), 0.0, self.t[-1])
         k = np.minimum((tau / self.h + 1e-9).astype(int), self.Us.shape[1] - 1)
         return self.Us[:, k]
+
+    def window(self, tau: float, N: int, h: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """The nominal from time tau (s) for a controller: states (4, N+1) at tau + n h and
+        inputs (2, N).  Each window step straddles two plan steps when tau falls between
+        samples: its input is their time-weighted one (the twist is linear in the input, so
+        this is the step's average twist)."""
+        h = self.h if h is None else h
+        k = int(tau / self.h + 1e-9)
+        f = min(max(tau / self.h - k, 0.0), 1.0)
+        last = self.Us.shape[1] - 1
+        i0 = np.minimum(k + np.arange(N), last)
+        i1 = np.minimum(i0 + 1, last)
+        return self.state_at(tau + h * np.arange(N + 1)), (1.0 - f) * self.Us[:, i0] + f * self.Us[:, i1]
 
 
 def flow(X: np.ndarray, V: np.ndarray, dt) -> np.ndarray:

@@ -16,7 +16,8 @@ ValueError naming the field and the value.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from collections import deque
+from dataclasses import dataclass, field, fields
 
 import numpy as np
 
@@ -28,17 +29,8 @@ from .obstacles import check_obstacles, plan_clear_route
 from .track import TRACK_KEYS, TrackScenario
 
 SCENARIOS = ("line", "targets", "poses", "track")
-# The keys a user may set for each scenario ([scenario] section, make_scenario keywords).
-SCENARIO_KEYS = {
-    "line": ("perturbation", "perturb_at_x", "duration", "velocity", "x0"),
-    "targets": ("targets", "tolerance", "duration", "velocity", "x0", "perturbation", "perturb_at_s",
-                "reference", "turn_fraction", "approach_length", "replan_distance", "replan_angle_deg",
-                "obstacles", "margin"),
-    "poses": ("poses", "tolerance", "angle_tolerance_deg", "duration", "velocity", "x0", "perturbation",
-              "perturb_at_s", "reference", "turn_fraction", "approach_length", "replan_distance",
-              "replan_angle_deg", "obstacles", "margin"),
-    "track": TRACK_KEYS,  # track.py: a user's reference, made feasible, tracked in time
-}
+# SCENARIO_KEYS (below the scenario classes, whose fields they are): the keys a user may set
+# for each scenario ([scenario] section, make_scenario keywords).
 
 
 def straight_nominal(start_xy, heading: float, v: float, N: int, h: float, t0: float = 0.0):
@@ -140,11 +132,12 @@ class _GoalScenario:
     The last goal of the "path" reference counts when the slider is within them at rest.
     """
 
-    # the settings shared by targets and poses ([scenario] keys; units in the names or m, s, deg)
-    velocity: float = 0.05
+    # the settings shared by targets and poses ([scenario] keys, in this order; units in the
+    # names or m, s, deg)
     tolerance: float = 0.002
     angle_tolerance_deg: float = 2.0  # poses only
     duration: float = 90.0
+    velocity: float = 0.05
     x0: tuple = (0.0, 0.0, 0.0, 0.0)
     perturbation: tuple = (0.0, 0.0, 0.0, 0.0)  # [x m, y m, theta deg, p_y m], applied once
     perturb_at_s: float = 0.0  # when (ignored while the perturbation is zero)
@@ -299,15 +292,18 @@ class _GoalScenario:
             self._replan(t, x, "initial plan")
         self._now = t
         self.tracker.project(x)
-        why = self._replan_reason(x)
+        pos, ang = self.tracker.deviation(x)
+        why = self._replan_reason(pos, ang)
         if why:
             self._replan(t, x, why)
             self.tracker.project(x)
-        self.deviations.append((t, *self.tracker.deviation(x)))
+            pos, ang = self.tracker.deviation(x)
+        self.deviations.append((t, pos, ang))
         return self.tracker.window(N, h)
 
-    def _replan_reason(self, x) -> str | None:
-        pos, ang = self.tracker.deviation(x)
+    def _replan_reason(self, pos: float, ang: float) -> str | None:
+        """Why the nominal must be planned again, given the slider's distance (m) and heading
+        error (rad) from it, or None."""
         if pos > self.replan_distance:
             return f"{pos * 1e3:.1f} mm off the nominal"
         if math.degrees(ang) > self.replan_angle_deg:
@@ -317,7 +313,7 @@ class _GoalScenario:
         # nominal's p_y* = 0, e.g. after a push); a plan from where it is gets it going again
         self._progress.append((self._now, self.tracker.tau))
         while self._progress and self._progress[0][0] < self._now - STALL_S - 1e-9:
-            self._progress.pop(0)
+            self._progress.popleft()
         t_old, tau_old = self._progress[0]
         if (self._now - t_old >= STALL_S - 1e-9 and self.tracker.tau - tau_old < 0.1 * STALL_S
                 and not self.tracker.at_end):
@@ -342,7 +338,7 @@ class _GoalScenario:
             plan = plan_path(x, remaining, self._slider, self._mpc, self.planner_settings)
         self._plan_first_goal = self.current
         self.plan, self.tracker = plan, PathTracker(plan)
-        self._progress = []  # (t, tau) over the last STALL_S, for the stall test
+        self._progress = deque()  # (t, tau) over the last STALL_S, for the stall test
         self.plans.append((t, plan))
         if self.initial_plan_s is None:
             self.initial_plan_s = plan.plan_time_s
@@ -387,6 +383,15 @@ class PosesScenario(_GoalScenario):
         self.goals = check_goals(self.poses, "scenario.poses", with_heading=True)
         self.poses = tuple((g.xy[0], g.xy[1], round(math.degrees(g.theta), 9)) for g in self.goals)
         self._validate_common()
+
+
+_GOAL_KEYS = tuple(f.name for f in fields(_GoalScenario))
+SCENARIO_KEYS = {
+    "line": ("perturbation", "perturb_at_x", "duration", "velocity", "x0"),
+    "targets": ("targets",) + tuple(k for k in _GOAL_KEYS if k != "angle_tolerance_deg"),
+    "poses": ("poses",) + _GOAL_KEYS,
+    "track": TRACK_KEYS,  # track.py: a user's reference, made feasible, tracked in time
+}
 
 
 def _deg_to_rad_state(v) -> np.ndarray:

@@ -190,8 +190,7 @@ class TrackScenario:
         return False
 
     def nominal(self, t: float, x: np.ndarray, N: int, h: float):
-        plan = self.plan
-        return plan.state_at(t + h * np.arange(N + 1)), plan.input_at(t + h * np.arange(N))
+        return self.plan.window(t, N, h)
 
 
 # ---------------------------------------------------------------------------

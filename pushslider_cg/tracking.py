@@ -68,17 +68,7 @@ class PathTracker:
 
     def window(self, N: int, h: float) -> tuple[np.ndarray, np.ndarray]:
         """Nominal states (4, N+1) and inputs (2, N) from the current tau, one step of h apart."""
-        taus = self.tau + h * np.arange(N + 1)
-        # each window step straddles two plan steps: their time-weighted input (the twist is
-        # linear in the input, so this is the step's average twist)
-        p = self.plan
-        k = int(self.tau / p.h + 1e-9)
-        f = self.tau / p.h - k
-        last = p.Us.shape[1] - 1
-        i0 = np.minimum(k + np.arange(N), last)
-        i1 = np.minimum(i0 + 1, last)
-        Us = (1.0 - f) * p.Us[:, i0] + f * p.Us[:, i1]
-        return p.state_at(taus), Us
+        return self.plan.window(self.tau, N, h)
 
     def deviation(self, x: np.ndarray) -> tuple[float, float]:
         """(position error m, heading error rad) of x from the nominal at tau."""

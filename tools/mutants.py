@@ -65,8 +65,8 @@ MUTANTS = [
       "nominal samples 1 % short of the step's flow", ["tests/test_planner.py"]),
     # (not listed: dropping the max() in PathTracker.project is equivalent, since the search
     # grid starts at the previous tau)
-    M("tracking_window_input", "pushslider_cg/tracking.py",
-      "        Us = (1.0 - f) * p.Us[:, i0] + f * p.Us[:, i1]", "        Us = p.Us[:, i0]",
+    M("tracking_window_input", "pushslider_cg/planner.py",
+      "(1.0 - f) * self.Us[:, i0] + f * self.Us[:, i1]", "self.Us[:, i0]",
       "window input not blended at fractional tau", ["tests/test_planner.py"]),
     M("goals_counted_on_entry", "pushslider_cg/scenarios.py",
       "                if self.reference == \"path\" and f >= 1.0:\n                    break",
