@@ -89,20 +89,20 @@ class Reference:
         return math.atan2(d[1], d[0])
 
 
-# The figure-eight: heading theta(sigma) = C sin(2 pi sigma / L) along its arc length sigma, so
-# its curvature C (2 pi / L) cos(2 pi sigma / L) is smooth and bounded; it closes exactly when
-# the integral of exp(i theta) over a lap, 2 pi J0(C) L / (2 pi), vanishes: C is the first zero
-# of the Bessel function J0.  It is as wide (across its lobes, x) as 0.13861 L and as long (y)
-# as 0.37487 L; its tightest radius is L / (2 pi C).
-EIGHT_C = 2.404825557695773
-EIGHT_WIDTH_PER_LENGTH = 0.1386050636  # measured on the curve itself (tests/test_track.py)
+# The figure-eight is the lemniscate of Gerono the peer NMPC (sliding_pack's
+# ``generate_traj_eight(side_length)``) ships, x = a sin s, y = a sin s cos s with a = ``size``:
+# 2a wide (x), a high (y), starting at the crossing heading 45 deg, the right lobe clockwise.
+# Its curvature is not bounded by anything the slider can do: at a = 0.3 m its tightest radius
+# is 6.26 cm (at s = 0.900 rad, four times a lap), tighter than the 9.2 cm the slider's centre
+# can turn with a centred sticking contact at the edge of the motion cone, so the feasible plan
+# cuts those four bends (reported before the run).
 DEFAULT_SIZE = {"eight": 0.3, "circle": 0.3, "ellipse": (0.36, 0.3)}
 
 
 def check_size(size, kind: str) -> tuple[float, float]:
-    """``size`` (m) as (width, height): the eight's width across its lobes (a number; its
-    length is 2.7 times that), the circle's diameter (a number), the ellipse's [width,
-    height] (a number: a circle)."""
+    """``size`` (m) as (width, height): the eight's amplitude a (a number: the eight is 2a
+    wide and a high), the circle's diameter (a number), the ellipse's [width, height] (a
+    number: a circle)."""
     if size is None:
         size = DEFAULT_SIZE.get(kind, 0.3)
     if isinstance(size, (list, tuple)):
@@ -115,26 +115,18 @@ def check_size(size, kind: str) -> tuple[float, float]:
 
 
 def analytic_reference(kind: str, size, speed: float, laps: int) -> Reference:
-    """The figure-eight (see EIGHT_C), the circle or the ellipse (counter-clockwise), each
-    starting at the origin heading along +x, run at constant speed for ``laps`` laps."""
+    """The figure-eight (the lemniscate of Gerono above, starting at the origin heading 45
+    deg), the circle or the ellipse (counter-clockwise, starting at the origin heading along
+    +x), run at constant speed (by arc length) for ``laps`` laps."""
     w, h = check_size(size, kind)
     n = DENSE_PER_LAP * laps
-    if kind == "eight":
-        L = w / EIGHT_WIDTH_PER_LENGTH
-        sig = np.linspace(0.0, L * laps, n + 1)
-        th = EIGHT_C * np.sin(2 * math.pi * sig / L)
-        d = sig[1] - sig[0]
-        # the heading's integral by Simpson's rule on each step (midpoint heading is exact)
-        mid = EIGHT_C * np.sin(2 * math.pi * (sig[:-1] + d / 2) / L)
-        dx = d / 6 * (np.cos(th[:-1]) + 4 * np.cos(mid) + np.cos(th[1:]))
-        dy = d / 6 * (np.sin(th[:-1]) + 4 * np.sin(mid) + np.sin(th[1:]))
-        xy = np.array([np.concatenate([[0.0], np.cumsum(dx)]), np.concatenate([[0.0], np.cumsum(dy)])])
-        ref = Reference(kind, sig / speed, xy, None, sig)
-        return ref
-    if kind not in ("circle", "ellipse"):
-        raise ValueError(f"scenario.reference must be one of {list(KINDS)}, got {kind!r}")
     u = np.linspace(0.0, 2 * math.pi * laps, n + 1)
-    xy = np.array([w / 2 * np.sin(u), h / 2 * (1 - np.cos(u))])
+    if kind == "eight":
+        xy = np.array([w * np.sin(u), w * np.sin(u) * np.cos(u)])
+    elif kind in ("circle", "ellipse"):
+        xy = np.array([w / 2 * np.sin(u), h / 2 * (1 - np.cos(u))])
+    else:
+        raise ValueError(f"scenario.reference must be one of {list(KINDS)}, got {kind!r}")
     ref = Reference(kind, np.zeros(u.size), xy)
     ref.t = ref.s / speed
     return ref

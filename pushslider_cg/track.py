@@ -50,7 +50,7 @@ class TrackScenario:
     laps: int = 1
     duration: float | None = None  # s; None: the reference plus REST_S
     tolerance: float = 0.005
-    turn_fraction: float = 0.8
+    turn_fraction: float = 0.95
     x0: tuple | None = None  # [x m, y m, theta deg, p_y m]; None: on the reference's start
     perturbation: tuple = (0.0, 0.0, 0.0, 0.0)
     perturb_at_s: float = 0.0

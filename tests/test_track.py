@@ -34,16 +34,25 @@ def _curvature(xy):
     return np.abs(d1[0] * d2[1] - d1[1] * d2[0]) / np.hypot(*d1) ** 3
 
 
-def test_eight_closes_and_has_the_documented_size_and_radius():
+def test_eight_is_the_peers_lemniscate_with_its_size_speed_and_radius():
     ref = refs.analytic_reference("eight", 0.3, 0.05, 1)
-    assert np.hypot(*(ref.xy[:, -1] - ref.xy[:, 0])) < 1e-9  # closed (C is a zero of J0)
-    assert np.ptp(ref.xy[0]) == pytest.approx(0.3, rel=1e-6)  # size = the width across the lobes
-    r_min = 1 / _curvature(ref.xy).max()
-    assert r_min == pytest.approx(ref.length / (2 * math.pi * refs.EIGHT_C), rel=1e-3)
-    # it is a figure-eight: it crosses itself once, half way along each lobe pair, at x = 0
-    mid = ref.xy.shape[1] // 4
-    assert abs(ref.xy[0, mid]) < 1e-6 and abs(ref.xy[0, 3 * mid]) < 1e-6
-    np.testing.assert_allclose(ref.xy[:, mid], ref.xy[:, 3 * mid], atol=1e-6)
+    assert np.hypot(*(ref.xy[:, -1] - ref.xy[:, 0])) < 1e-9  # closed
+    # sliding_pack's generate_traj_eight(0.3): x = 0.3 sin s, y = 0.3 sin s cos s
+    assert np.ptp(ref.xy[0]) == pytest.approx(0.6, rel=1e-6) and np.ptp(ref.xy[1]) == pytest.approx(0.3, rel=1e-5)
+    np.testing.assert_allclose(ref.xy[1] ** 2, ref.xy[0] ** 2 * (1 - (ref.xy[0] / 0.3) ** 2), atol=1e-12)  # y^2 = x^2 (1 - x^2/a^2)
+    # the tightest bend, from the samples, against the closed form of the parametric curve
+    u = np.linspace(0, 2 * math.pi, 400001)
+    k = np.abs(0.3 * np.cos(u) * -0.6 * np.sin(2 * u) - 0.3 * np.cos(2 * u) * -0.3 * np.sin(u)) \
+        / np.hypot(0.3 * np.cos(u), 0.3 * np.cos(2 * u)) ** 3
+    assert 1 / _curvature(ref.xy).max() == pytest.approx(1 / k.max(), rel=2e-3)
+    assert 1 / k.max() == pytest.approx(0.0626, abs=2e-4)  # as the module says
+    # a figure-eight: it crosses itself at the origin half way round, heading the other diagonal
+    mid = ref.xy.shape[1] // 2
+    assert np.hypot(*ref.xy[:, mid]) < 1e-6
+    assert ref.tangent_heading(ref.t[mid]) == pytest.approx(3 * math.pi / 4, abs=1e-3)
+    assert ref.tangent_heading(0.0) == pytest.approx(math.pi / 4, abs=1e-3)
+    # constant speed: equal arc length per unit time
+    np.testing.assert_allclose(np.diff(ref.s) / np.diff(ref.t), 0.05, rtol=1e-9)
     assert ref.duration == pytest.approx(ref.length / 0.05)
 
 
@@ -185,6 +194,26 @@ def test_circle_tracked_in_closed_loop_within_2mm():
     assert e["max_m"] >= d.max() - 1e-12 and abs(s["time_lag_s"]["median_s"]) < 0.05
     # the slider really went round: its heading turned through a full turn
     assert np.ptp(np.unwrap(xs[:, 2])) > 2 * math.pi * 0.95
+
+
+@pytest.mark.slow
+def test_the_peers_eight_is_cut_at_its_four_tight_bends_and_tracked_within_the_issue_bounds():
+    """The issue's figure-eight (0.3 m, 5 cm/s, square slider): its bends of 6.26 cm radius are
+    tighter than the slider turns, so the plan reports four stretches, one per bend, each
+    centred where the reference's curvature peaks; closed loop RMS <= 2 mm, max <= 5 mm."""
+    cfg = config_mod.RunConfig(scenario_name="track", scenario={"reference": "eight"}).validate()
+    sc = cfg.make_scenario()
+    log = run_closed_loop(sc, FOMController(cfg.model_params(), cfg.mpc_settings()), Plant(cfg.plant_params()))
+    s = summarize(log, sc, "fom", "osqp")
+    assert s["success"] and not s["contact_lost"], s["success_unmet"]
+    e = s["error_vs_reference"]
+    assert e["rms_m"] <= 0.002 and e["max_m"] <= 0.005
+    devs = sc.feasible.deviations
+    assert len(devs) == 4 and 0.002 < sc.feasible.max_deviation_m < 0.005
+    kappa = _curvature(sc.ref.xy)
+    for d in devs:  # each stretch holds one of the curvature peaks of the reference
+        i0, i1 = np.searchsorted(sc.ref.t, [d.t_start, d.t_end])
+        assert 1 / kappa[i0:i1].max() < 0.07
 
 
 def test_track_summary_fails_a_run_off_the_reference():
