@@ -30,12 +30,24 @@ Two engines share this QP and the search:
   blocks carry copies); every QP keeps its OSQP workspace across ticks (warm start).  The
   blocks are branched longest first, so the first level fixes the long tail (N - 2 steps),
   whose relaxation (two free single steps) costs about one leaf and prunes nine;
-* many blocks (``blocks = "none"``): one QP with every block relaxed; a node fixes weights
-  through the bounds of their rows (no refactorisation), warm-started from its parent.
+* many blocks (``blocks = "none"``): a node allows a set of modes per step and is bounded
+  by the *perspective* relaxation (``perspective.py``, the default ``relaxation``): the same
+  hull with each step's cost moved onto its copies as sum_j |Z^j|^2 / lambda_j, a
+  second-order cone program (Clarabel).  The hull QP's cost on the aggregates lets a small
+  weight of sliding pass almost for free; measured on 46 ticks at N = 10 its root bound is
+  41-96 % of the optimum, the perspective's 98.3-100 %, and the search needs 1-88 nodes per
+  tick instead of ~1000 after a push.  ``relaxation = "hull"`` keeps the hull QP (one OSQP
+  workspace; a node fixes weights through the bounds of their rows, warm-started from its
+  parent).  Leaves are the schedules' own QPs (QPTemplates, cached across ticks).
+  Branching: on the earliest fractional step; near the incumbent s* ("first deviation": the
+  steps F off a vertex each carry >= 1 - DEVIATION_FRAC of their weight on s*) into "the
+  schedule first leaves s* at step k" for each k in F and "F at s*", else into the step's
+  heaviest mode against the other two together.
 
 Search: best first on the bound; the incumbent starts from seed schedules (the FOM paper
 families and the previous tick's optimal schedule shifted by one step), each solved as a
-leaf first.  A node is pruned when its bound is >= J_inc (1 - gap_rel) - GAP_ABS.
+leaf first (and the rounded root relaxation, many-block engine).  A node is pruned when its
+bound is >= J_inc (1 - gap_rel) - GAP_ABS.
 
 Accuracy.  Every bound is certified: weak duality over the column box (``ScaledOSQP``)
 turns whatever multiplier OSQP returns into a valid lower bound, so the first solve of a
@@ -65,6 +77,10 @@ from .params import MPCSettings
 from .qp import (INPUT_UNITS, LENGTH_UNIT, STATE_UNITS, VELOCITY_UNIT, FirstStepCheck, HorizonData,
                  QPTemplate, TemplateGroup, _Builder, cost_matrix, iu, ix)
 
+RELAXATIONS = ("perspective", "hull")  # the many-block engine's node bound (perspective.py, NodeQP)
+INTEGRAL_TOL = 1e-6  # a relaxed weight this close to a vertex counts as the vertex
+DEVIATION_FRAC = 0.25  # branch by "first deviation from the incumbent" when the relaxation is this near it
+LEAF_CACHE = 256  # many-block engine: schedule QPs kept across ticks (~1.8 ms to set one up at N = 10)
 SMALL_TREE = 243  # at most this many schedules: leaves as cached QPTemplates (engine "small")
 OSQP_EPS = 1e-4  # eps_abs = eps_rel of the first solve of every QP (bounds are certified at any accuracy)
 OSQP_MAX_ITER = 150  # per first solve: a QP that needs more keeps the bound of its last multiplier
@@ -186,6 +202,7 @@ class NodeQP:
         col_unit = [*np.tile(STATE_UNITS, N), *np.tile(INPUT_UNITS, N)]
         cX, cU, lam = {}, {}, {}
         copy_of = []  # per copy column: the column of z it is a copy of
+        self.copy_groups = {}  # (step n, mode j) -> (block, its copy columns: X^j_n (n >= 1), U^j_n)
         starts = np.concatenate([[0], np.cumsum(blocks)])
         for b, m in enumerate(self.fixed):
             if m is not None:
@@ -203,6 +220,8 @@ class NodeQP:
                     ncol += NU
                     col_unit += list(INPUT_UNITS)
                     copy_of += [iu(N, n) + k for k in range(NU)]
+                    xs = list(range(cX[(n, j)], cX[(n, j)] + NX)) if n >= 1 else []
+                    self.copy_groups[(n, j)] = (b, xs + list(range(cU[(n, j)], cU[(n, j)] + NU)))
         for key in lam:
             lam[key] = ncol
             ncol += 1
@@ -222,11 +241,15 @@ class NodeQP:
             cols.append(col)
             Aval.add(c0, *terms)
 
+        tag = [""]  # what the next rows are (``row_tag``: the perspective relaxation drops some)
+        row_tag = []
+
         def close(unit, l_c0, l_terms, u_c0, u_terms):
             nonlocal r
             lo.add(l_c0, *l_terms)
             up.add(u_c0, *u_terms)
             row_unit.append(unit)
+            row_tag.append(tag[0])
             r += 1
 
         def rhs(n, j, c):  # r_jn[c] as gather terms (QPTemplate's dynamics right-hand side)
@@ -257,6 +280,7 @@ class NodeQP:
                         close(VELOCITY_UNIT, -INF, (), 0.0, [(1.0, data.iG(n, cr))])
                     continue
                 # relaxed: aggregates of the copies
+                tag[0] = "aggregate"
                 if n >= 1:
                     for c in range(NX):
                         entry(ix(n) + c, 1.0)
@@ -268,6 +292,7 @@ class NodeQP:
                     for j in range(NMODES):
                         entry(cU[(n, j)] + k, -1.0)
                     close(INPUT_UNITS[k], 0.0, (), 0.0, ())
+                tag[0] = ""
                 # dynamics: on the next copy within the block, on x_bar at its end
                 inner = n + 1 < n1
                 for c in range(NX):
@@ -305,31 +330,39 @@ class NodeQP:
                         close(INPUT_UNITS[k], -INF, (), 0.0, ())
                     if n >= 1:  # xlo lambda <= X <= xhi lambda
                         for c in range(NX):
+                            tag[0] = f"copy box {c}"
                             entry(cX[(n, j)] + c, 1.0)
                             entry(lam[(b, j)], 0.0, (-1.0, blo(n, c)))
                             close(STATE_UNITS[c], 0.0, (), INF, ())
                             entry(cX[(n, j)] + c, 1.0)
                             entry(lam[(b, j)], 0.0, (-1.0, bhi(n, c)))
                             close(STATE_UNITS[c], -INF, (), 0.0, ())
+                            tag[0] = ""
             if m is None:
                 for j in range(NMODES):
                     entry(lam[(b, j)], 1.0)
                 self.sum_row = r
                 close(1.0, 1.0, (), 1.0, ())
+                tag[0] = "weight bound"
                 for j in range(NMODES):
                     entry(lam[(b, j)], 1.0)
                     self.lam_rows[(b, j)] = r
                     close(1.0, 0.0, (), 1.0, ())
+                tag[0] = ""
+        tag[0] = "aggregate input bound"
         for n in range(N):  # input bounds on u_bar (as QPTemplate)
             for k in range(NU):
                 entry(iu(N, n) + k, 1.0)
                 us = data.offset["us"] + NU * n + k
                 close(INPUT_UNITS[k], float(settings.u_lower[k]), [(-1.0, us)], float(settings.u_upper[k]), [(-1.0, us)])
         for n in range(1, N + 1):  # contact bounds
+            tag[0] = "aggregate p_y bound" if n < N else ""
             entry(ix(n) + 3, 1.0)
             p = data.offset["pys"] + n - 1
             close(LENGTH_UNIT, -settings.p_y_max, [(-1.0, p)], settings.p_y_max, [(-1.0, p)])
+        tag[0] = ""
         self.m = r
+        self.row_tag = np.array(row_tag)
         rows, cols = np.array(rows), np.array(cols)
         order = np.lexsort((rows, cols))
         if np.any((np.diff(cols[order]) == 0) & (np.diff(rows[order]) == 0)):
@@ -549,7 +582,8 @@ class BnBSolver:
     """The exact blocked / unblocked MIQP of one tick on a filled HorizonData."""
 
     def __init__(self, settings: MPCSettings, data: HorizonData, blocks, *, time_limit_s: float = 10.0,
-                 node_limit: int = 100000, gap_rel: float = 1e-6, engine: str | None = None):
+                 node_limit: int = 100000, gap_rel: float = 1e-6, engine: str | None = None,
+                 relaxation: str = "perspective"):
         if data.N != settings.N or sum(blocks) != settings.N:
             raise ValueError(f"blocks {list(blocks)} and HorizonData N = {data.N} must match N = {settings.N}")
         self.settings, self.data, self.blocks = settings, data, tuple(int(b) for b in blocks)
@@ -558,6 +592,9 @@ class BnBSolver:
         self.engine = engine or ("small" if NMODES ** self.nb <= SMALL_TREE else "universal")
         if self.engine not in ("small", "universal"):
             raise ValueError(f"engine must be 'small' or 'universal', got {self.engine!r}")
+        if relaxation not in RELAXATIONS:
+            raise ValueError(f"relaxation must be one of {list(RELAXATIONS)}, got {relaxation!r}")
+        self.relaxation = relaxation
         # branching order: longest block first (the tail of [1, 1, N-2]), then in time
         self.order = tuple(sorted(range(self.nb), key=lambda b: (-self.blocks[b], b)))
         self._rindex = _ReachIndex(data)
@@ -584,6 +621,13 @@ class BnBSolver:
         else:
             self._uqp = NodeQP((None,) * self.nb, self.blocks, settings, data)
             self._usolver = _solver_for(self._uqp, UNIVERSAL_MAX_ITER)
+        self._persp = None
+        if self.engine == "universal" and relaxation == "perspective":
+            from .perspective import PerspectiveRelaxation
+
+            self._persp = PerspectiveRelaxation(self._uqp, self._usolver)
+        self._leaf_cache: dict = {}  # many-block engine: block modes -> _Leaf (LRU)
+        self._tick = 0
         self.last_schedule: tuple | None = None  # block modes of the last optimum (for the shifted seed)
         self._deadline: float | None = None
 
@@ -649,6 +693,23 @@ class BnBSolver:
         lo, hi = self.col_box(q, key)
         return self._refine_or_solve(s, lo, hi, refine)
 
+    def _solve_cached_leaf(self, key, refine=False) -> QPOut:
+        """Many-block engine: a schedule's own QP (a QPTemplate, ~6x smaller than the node QP
+        with its weights fixed), kept across ticks for the schedules met (LEAF_CACHE)."""
+        q = self._leaf_cache.pop(key, None)
+        if q is None:
+            q = _Leaf(QPTemplate(expand(key, self.blocks), self.settings, self.data))
+            q.solver = _solver_for(q)
+            q.tick = -1
+        self._leaf_cache[key] = q  # most recent last
+        while len(self._leaf_cache) > LEAF_CACHE:
+            self._leaf_cache.pop(next(iter(self._leaf_cache)))
+        if q.tick != self._tick:
+            q.t.update(self.data)
+            q.solver.update(q.t.Ax, q.t.l, q.t.u)
+            q.tick = self._tick
+        return self._refine_or_solve(q.solver, self.zlo, self.zhi, refine)
+
     def _qp(self, key, leaf, warm=None, refine=False) -> QPOut:
         if self._deadline is not None:  # one QP may not run past the tick's time limit
             left = max(self._deadline - time.perf_counter(), 1e-4)
@@ -657,6 +718,8 @@ class BnBSolver:
                 s.solver.update_settings(time_limit=left)
         if self.engine == "small":
             return self._solve_small(key, leaf, refine)
+        if leaf:
+            return self._solve_cached_leaf(key, refine)
         return self._solve_universal(key, warm, refine)
 
     def _skip_relaxation(self, key, inc_modes) -> bool:
@@ -671,6 +734,97 @@ class BnBSolver:
         return NMODES ** free <= LEAF_EXPAND
 
     # ------------------------------------------------------------ search
+    def _perspective_search(self, heap, counter, leaf, threshold, over_limit, fs_ok, stats, inc) -> bool:
+        """Best first over nodes bounded by the perspective relaxation (``perspective.py``).
+        A node allows a set of modes per step; it branches on the earliest step whose
+        relaxed weights are off a vertex, in two: the step's heaviest mode alone, and the
+        other modes together (split again only if that node survives), so a step costs two
+        relaxations where the disjunction pruned as a whole.  A node whose weights sit on a
+        vertex, and the root (rounded), give a schedule solved as a leaf (an exact
+        incumbent).  Returns True when a limit stopped the search."""
+        from .perspective import allowed_modes
+
+        lo, hi = self.col_box(self._uqp)
+        while heap:
+            lb, negd, _, key, _ = heapq.heappop(heap)
+            if lb >= threshold():
+                continue
+            sets = [allowed_modes(k) for k in key]
+            free = [b for b in range(self.nb) if len(sets[b]) > 1]
+            if not free:
+                leaf(tuple(st[0] for st in sets))
+                continue
+            if over_limit():
+                heapq.heappush(heap, (lb, negd, next(counter), key, None))
+                return True
+            left = None if self._deadline is None else self._deadline - time.perf_counter()
+            out = self._persp.solve(key, lo, hi, inc[0], left)
+            stats["nodes"] += 1
+            clb = max(lb, out.lb)
+            if out.status == "infeasible" or clb >= threshold():
+                continue
+            if out.status != "optimal":  # no point to branch on: split the first free step
+                lam = {b: np.array([1.0 if j in sets[b] else 0.0 for j in range(NMODES)]) for b in free}
+                frac = {b: 1.0 for b in free}
+            else:
+                lam = out.lam
+                frac = {b: 1.0 - float(np.max(lam[b])) for b in free}
+                if max(frac.values()) < INTEGRAL_TOL or len(free) == self.nb:
+                    # the relaxation sits on a schedule (or the root: its rounding), an incumbent
+                    rounded = tuple(st[0] if len(st) == 1 else int(np.argmax(lam[b])) for b, st in enumerate(sets))
+                    if fs_ok[rounded[0]]:
+                        leaf(rounded)
+                    if clb >= threshold():
+                        continue
+            for ch in self._children(key, sets, free, frac, lam, inc[2], fs_ok, stats):
+                heapq.heappush(heap, (clb, negd - 1, next(counter), ch, None))
+        return False
+
+    @staticmethod
+    def _children(key, sets, free, frac, lam, incumbent, fs_ok, stats) -> list:
+        """The partition of a node, over its fractional steps F (time order; the most
+        fractional free step when none is).
+
+        * Near the incumbent s* (every step of F allows s*_b and carries at least
+          1 - DEVIATION_FRAC of its weight on it): "the first step of F where the schedule
+          leaves s* is k" for each k of F (the steps of F before k fixed to s*, step k any
+          other allowed mode), and "F all at s*": F.size + 1 children, each schedule in
+          exactly one.  A relaxation that spreads a few per cent of sliding over many
+          steps is closed in one sweep (each deviation child is far above J*, the last
+          child is tight), where fixing step by step would take three relaxations a step.
+        * Otherwise: the earliest step of F, its heaviest mode alone against the other
+          modes together (split again only if that node survives).
+        """
+        F = [i for i in free if frac[i] >= INTEGRAL_TOL] or [max(free, key=lambda i: (frac[i], -i))]
+
+        def fix(ch, b, modes):
+            if b == 0:
+                modes = tuple(j for j in modes if fs_ok[j])
+                if not modes:
+                    stats["fs"] += 1
+                    return False
+            ch[b] = modes[0] if len(modes) == 1 else tuple(modes)
+            return True
+
+        out = []
+        if incumbent is not None and all(incumbent[b] in sets[b] and lam[b][incumbent[b]] >= 1 - DEVIATION_FRAC
+                                         for b in F):
+            base = list(key)
+            for b in F:
+                ch = list(base)
+                if fix(ch, b, tuple(j for j in sets[b] if j != incumbent[b])):
+                    out.append(tuple(ch))
+                if not fix(base, b, (incumbent[b],)):
+                    return out
+            return out + [tuple(base)]
+        b = F[0]
+        best = max(sets[b], key=lambda j: lam[b][j])
+        for part in ((best,), tuple(j for j in sets[b] if j != best)):
+            ch = list(key)
+            if fix(ch, b, part):
+                out.append(tuple(ch))
+        return out
+
     def solve(self, seeds: dict | None = None, refine_final: bool = True) -> BnBResult:
         """Seeds: {label: schedule (mode per step)}; those not constant over the blocks are
         ignored.  The previous optimum, shifted by one step, is added.  refine_final: re-solve
@@ -679,6 +833,7 @@ class BnBSolver:
         t0 = time.perf_counter()
         deadline = t0 + self.time_limit_s
         self._deadline = deadline
+        self._tick += 1
         self._fs_group.update(self.data)
         fs_ok = self._fs.feasible()  # per mode at step 0
         self._fill()
@@ -688,6 +843,8 @@ class BnBSolver:
             q = self._uqp
             q.update(self._src)
             self._usolver.update(Ax=q.Ax, l=q.l, u=q.u)
+            if self._persp is not None:
+                self._persp.new_tick()
         stats = {"nodes": 0, "leaves": 0, "fs": 0, "refined": 0}
         inc = [np.inf, None, None]  # cost, z, block modes
         leaf_lb: dict = {}  # block modes -> certified bound of the leaf (inf: infeasible)
@@ -736,7 +893,10 @@ class BnBSolver:
         counter = itertools.count()
         heap = [(0.0, 0, next(counter), (), None)]  # (bound, -depth, tie, prefix in branching order, warm)
         limited = False
-        while heap and not limited:
+        if self._persp is not None:
+            heap = [(0.0, 0, next(counter), (None,) * self.nb, None)]  # (bound, -depth, tie, key, -)
+            limited = self._perspective_search(heap, counter, leaf, threshold, over_limit, fs_ok, stats, inc)
+        while heap and not limited and self._persp is None:
             lb, negd, _, pre, warm = heapq.heappop(heap)
             if lb >= threshold():
                 continue
