@@ -173,19 +173,26 @@ def call_overhead(N: int, calls: int = 2000) -> list:
 
 def _bench_miqp(slider, settings, states, n_ticks: int, scenario, progress) -> list:
     """The MIQP controller at its defaults: ``miqp-bnb`` (branch and bound, every replayed
-    tick in order, as in closed loop) and ``miqp-bonmin`` (Bonmin B-BB, n_ticks evenly
-    sampled ticks)."""
+    tick in order, as in closed loop), ``miqp-c-2t`` (the blocked MIQP as a C tick, 2
+    threads, when the C controller builds; checked against miqp-bnb's optimum on every
+    tick) and ``miqp-bonmin`` (Bonmin B-BB, n_ticks evenly sampled ticks)."""
     from . import miqp
 
-    rows = _bench_miqp_bnb(slider, settings, states, scenario, progress)
+    c_run = _run_miqp_c(slider, settings, states, scenario, progress)  # first: see _run_miqp_c
+    optima = []
+    rows = _bench_miqp_bnb(slider, settings, states, scenario, progress, optima)
+    if c_run is not None:
+        rows.append(_miqp_c_row(c_run, optima, settings, scenario))
     if not miqp.bonmin_available():
         progress(f"[{scenario}] miqp-bonmin skipped: CasADi has no Bonmin plugin")
         return rows
     return rows + _bench_miqp_bonmin(slider, settings, states, n_ticks, scenario, progress)
 
 
-def _bench_miqp_bnb(slider, settings, states, scenario, progress) -> list:
+def _bench_miqp_bnb(slider, settings, states, scenario, progress, optima=None) -> list:
+    """optima: a list to receive each tick's (cost, schedule label) of the bnb answer."""
     from . import miqp
+    from .families import schedule_label
 
     ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings(solver="bnb"))
     progress(f"[{scenario}] timing miqp-bnb on {len(states)} ticks ...")
@@ -194,10 +201,58 @@ def _bench_miqp_bnb(slider, settings, states, scenario, progress) -> list:
         dt, _ = _timed(lambda: ctrl.control(x0, Xs, Us))
         times.append(dt)
         qps.append(ctrl.last_bnb.nodes)
+        if optima is not None:
+            b = ctrl.last_bnb
+            optima.append((b.cost, schedule_label(b.schedule) if b.ok else None))
     return [{"name": "miqp-bnb", "part": "tick", "scenario": scenario, **stats_us(times),
              "period_multiple": float(np.median(times)) / settings.h, "miqp_proven": ctrl.miqp_proven,
              "miqp_limited": ctrl.miqp_limited, "qp_solves_median": float(np.median(qps)),
              "qp_solves_max": int(max(qps))}]
+
+
+def _run_miqp_c(slider, settings, states, scenario, progress, repeats: int = 3):
+    """``miqp-c-2t``: ccontroller.blocked_miqp_controller (every schedule of the MIQP's
+    blocks as the C controller's families, 2 threads), timed in C over `repeats` replays of
+    every tick; (replay results, family names, times) or None when it does not build.
+    Timed before the Python MIQP runs: right after 200 bnb ticks the C tick's median was
+    3.8 ms against 2.4 ms before them and 2 s later, and 2.3 ms right after them with
+    OPENBLAS_NUM_THREADS=1 (most likely the Python process's BLAS threads, spinning a while
+    after their last call, compete with the C tick's second thread on 2 cores)."""
+    from . import ccontroller, native
+
+    progress(f"[{scenario}] timing miqp-c-2t on {len(states)} ticks (builds the controller in "
+             f"{native.build_dir()}/controller-*/ if needed) ...")
+    try:
+        c = ccontroller.blocked_miqp_controller(slider, settings, n_threads=2)
+    except Exception as e:  # noqa: BLE001 - no compiler, or a horizon the C build does not cover
+        progress(f"[{scenario}] miqp-c-2t skipped: C controller unavailable: {e}")
+        return None
+    with c:
+        rep = c.replay(states)
+        t = c.time_ticks(states, repeats)
+    return rep, list(c.families), t
+
+
+def _miqp_c_row(c_run, optima, settings, scenario) -> dict:
+    """The miqp-c-2t row: times, and agreement with the bnb optimum (optima: (cost, schedule
+    label) per tick): the share of ticks with the same schedule and the relative cost
+    difference (J_C - J_bnb) / J_bnb (negative: the C answer is below the proven optimum,
+    i.e. within the QP tolerances of a near-tie)."""
+    from . import ccontroller
+
+    rep, names, t = c_run
+    fam = [names[f] if f >= 0 else None for f in rep["family"]]
+    J = np.array([rep["cost"][i, f] if f >= 0 else np.nan for i, f in enumerate(rep["family"])])
+    J_opt = np.array([o[0] for o in optima])
+    same = np.array([a == o[1] for a, o in zip(fam, optima)])
+    rel = (J - J_opt) / np.maximum(J_opt, 1e-12)
+    worst = int(np.nanargmax(np.abs(rel))) if np.isfinite(rel).any() else 0
+    return {"name": "miqp-c-2t", "part": "tick", "scenario": scenario, **stats_us(t),
+            "period_multiple": float(np.median(t)) / settings.h, "n_threads": 2, "families": len(names),
+            "osqp_eps": ccontroller.BLOCKED_MIQP_EPS, "polish_margin": ccontroller.BLOCKED_MIQP_POLISH_MARGIN,
+            "same_schedule_share": float(same.mean()), "schedule_mismatches": int((~same).sum()),
+            "max_abs_rel_cost_diff": float(np.nanmax(np.abs(rel))), "rel_cost_diff_at_worst": float(rel[worst]),
+            "median_abs_rel_cost_diff": float(np.nanmedian(np.abs(rel))), "fallbacks": int((rep["family"] < 0).sum())}
 
 
 def _bench_miqp_bonmin(slider, settings, states, n_ticks: int, scenario, progress) -> list:
@@ -345,6 +400,12 @@ def format_table(out: dict) -> str:
     for a in out["agreement"]:
         lines.append(f"{a['scenario']}: |u0({a['a']}) - u0({a['b']})| max {a['max_du0']:.2e} m/s, "
                      f"median {a['median_du0']:.2e} m/s over {a['ticks']} ticks")
+    for r in out["results"]:
+        if r["name"] == "miqp-c-2t":
+            share = 100 * r["same_schedule_share"]
+            lines.append(f"{r['scenario']}: miqp-c-2t vs miqp-bnb: same schedule on {share:.1f} % of the ticks "
+                         f"({r['schedule_mismatches']} differ), |J_C - J_bnb| / J_bnb max "
+                         f"{r['max_abs_rel_cost_diff']:.1e}, median {r['median_abs_rel_cost_diff']:.1e}")
     for r in out["ratios"]:
         k = r["speedup_vs_reference_median"]
         lines.append(f"{r['scenario']}: {r['name']} tick is "
@@ -366,7 +427,9 @@ def main(argv=None) -> int:
                          "osqp-loose (OSQP's default tolerances: eps 1e-3, no polish, unit-scaled QP), "
                          "osqp-tight (eps 1e-7), osqp-raw (every OSQP default: also its Ruiz scaling), "
                          "clarabel, c (the whole tick in the generated C controller), "
-                         "miqp (miqp-bnb on every tick, miqp-bonmin at its defaults on --miqp-ticks sampled ticks)")
+                         "miqp (miqp-bnb on every tick; miqp-c-2t, the blocked MIQP as a C tick with 2 threads, "
+                         "on every tick when the C controller builds; miqp-bonmin at its defaults on --miqp-ticks "
+                         "sampled ticks)")
     ap.add_argument("--miqp-ticks", type=int, default=8, help="ticks timed for miqp")
     ap.add_argument("--N", type=int, default=35, help="horizon")
     ap.add_argument("--reps", type=int, default=3, help="replays of the recorded ticks per solver")

@@ -742,11 +742,11 @@ class BnBSolver:
         relaxations where the disjunction pruned as a whole.  A node whose weights sit on a
         vertex, and the root (rounded), give a schedule solved as a leaf (an exact
         incumbent).  Returns True when a limit stopped the search."""
-        from .perspective import allowed_modes
+        from .perspective import LOOSE_TOL, allowed_modes
 
         lo, hi = self.col_box(self._uqp)
         while heap:
-            lb, negd, _, key, _ = heapq.heappop(heap)
+            lb, negd, _, key, far = heapq.heappop(heap)
             if lb >= threshold():
                 continue
             sets = [allowed_modes(k) for k in key]
@@ -758,8 +758,15 @@ class BnBSolver:
                 heapq.heappush(heap, (lb, negd, next(counter), key, None))
                 return True
             left = None if self._deadline is None else self._deadline - time.perf_counter()
-            out = self._persp.solve(key, lo, hi, inc[0], left)
-            stats["nodes"] += 1
+            out = None
+            if far:  # a deviation from a near-tight incumbent: usually far above it, loosely
+                out = self._persp.solve(key, lo, hi, inc[0], left, tol=LOOSE_TOL)
+                stats["nodes"] += 1
+                if max(lb, out.lb) < threshold() and out.status != "infeasible":
+                    out = None  # not pruned: the branching needs the tight point
+            if out is None:
+                out = self._persp.solve(key, lo, hi, inc[0], left)
+                stats["nodes"] += 1
             clb = max(lb, out.lb)
             if out.status == "infeasible" or clb >= threshold():
                 continue
@@ -776,14 +783,14 @@ class BnBSolver:
                         leaf(rounded)
                     if clb >= threshold():
                         continue
-            for ch in self._children(key, sets, free, frac, lam, inc[2], fs_ok, stats):
-                heapq.heappush(heap, (clb, negd - 1, next(counter), ch, None))
+            for ch, far in self._children(key, sets, free, frac, lam, inc[2], fs_ok, stats):
+                heapq.heappush(heap, (clb, negd - 1, next(counter), ch, far))
         return False
 
     @staticmethod
     def _children(key, sets, free, frac, lam, incumbent, fs_ok, stats) -> list:
         """The partition of a node, over its fractional steps F (time order; the most
-        fractional free step when none is).
+        fractional free step when none is), as (key, expected far above the incumbent).
 
         * Near the incumbent s* (every step of F allows s*_b and carries at least
           1 - DEVIATION_FRAC of its weight on it): "the first step of F where the schedule
@@ -813,16 +820,16 @@ class BnBSolver:
             for b in F:
                 ch = list(base)
                 if fix(ch, b, tuple(j for j in sets[b] if j != incumbent[b])):
-                    out.append(tuple(ch))
+                    out.append((tuple(ch), True))
                 if not fix(base, b, (incumbent[b],)):
                     return out
-            return out + [tuple(base)]
+            return out + [(tuple(base), False)]
         b = F[0]
         best = max(sets[b], key=lambda j: lam[b][j])
         for part in ((best,), tuple(j for j in sets[b] if j != best)):
             ch = list(key)
             if fix(ch, b, part):
-                out.append(tuple(ch))
+                out.append((tuple(ch), False))
         return out
 
     def solve(self, seeds: dict | None = None, refine_final: bool = True) -> BnBResult:
@@ -868,6 +875,13 @@ class BnBSolver:
             out = self._qp(bm, True, warm)
             stats["nodes"] += 1
             stats["leaves"] += 1
+            if out.status == "failed" and self.engine == "universal":
+                # a schedule QP met for the first time starts cold and may need more than
+                # OSQP_MAX_ITER: without its point the search has no incumbent to prune with
+                # (a paper targets tick ran 9000 QPs in 20 s so), so solve it tightly now
+                out = self._qp(bm, True, refine=True)
+                stats["nodes"] += 1
+                stats["refined"] += 1
             if refine_final and out.status == "optimal" and out.cost < inc[0]:
                 # a new incumbent: its cost prunes, so it must be exact (the first solve's point
                 # is feasible only to eps 1e-4 and its cost may lie below the optimum)

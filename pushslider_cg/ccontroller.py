@@ -14,6 +14,9 @@ instance loads its own copy of the shared library: instances are independent.
 released during the tick); results are bit-identical to ``n_threads=1``.  ``close()``
 (also called by ``__del__`` and on leaving a ``with`` block) joins the workers.
 
+``blocked_miqp_controller(slider, settings)`` is the exact blocked MIQP as a C tick: every
+schedule of the MIQP's blocks (27 at [1, 1, N - 2]) as the family set.
+
     python -m pushslider_cg.ccontroller          # C tick vs Python tick on the paper's runs
 """
 from __future__ import annotations
@@ -98,19 +101,22 @@ class CFOMController:
     n_threads: threads solving the family QPs (1 = serial, the default; 2..number of
     families = in parallel, bit-identical results).  The OSQP settings (and N, the
     weights, the families) are generated in: another configuration than the project's
-    is built in its own folder (controller_codegen.default_dir)."""
+    is built in its own folder (controller_codegen.default_dir).  polish_margin (generated
+    in too): None polishes every solved family, as the Python runtime; a margin >= 0
+    only the families whose ADMM cost is within J_min (1 + margin) of the least one."""
 
     _lib = None
 
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
-                 families: dict | None = None, build_dir: Path | None = None, n_threads: int = 1):
+                 families: dict | None = None, build_dir: Path | None = None, n_threads: int = 1,
+                 polish_margin: float | None = None):
         self.slider = slider or SliderParams()
         self.settings = settings or MPCSettings()
         self._closed = True
         if self.settings.p_y_max > 0.5 * self.slider.b:
             raise ValueError(f"mpc.p_y_max ({self.settings.p_y_max} m) lies beyond the face: it must be "
                              f"<= b/2 = {0.5 * self.slider.b} m")
-        self.folder = controller_codegen.ensure(self.slider, self.settings, families, build_dir)
+        self.folder = controller_codegen.ensure(self.slider, self.settings, families, build_dir, polish_margin)
         lib = self._lib = _load_private_copy(self.folder / controller_codegen.LIBRARY)
         N, nfam, nz = ctypes.c_int(), ctypes.c_int(), ctypes.c_int()
         lib.pscg_fom_dims(ctypes.byref(N), ctypes.byref(nfam), ctypes.byref(nz))
@@ -245,6 +251,30 @@ class CFOMController:
                 "status": np.array([r.status[:] for r in res]).reshape(-1, self.nfam),
                 "iterations": np.array([r.iterations[:] for r in res]).reshape(-1, self.nfam),
                 "polish": np.array([r.polish[:] for r in res]).reshape(-1, self.nfam), "plan": plan}
+
+
+# --------------------------------------------------------------------------- blocked MIQP
+BLOCKED_MIQP_EPS = 1e-4  # OSQP eps of the 27 family QPs (the answer is polished: exact active set)
+BLOCKED_MIQP_POLISH_MARGIN = 0.01  # polish the families within 1 % of the least ADMM cost
+
+
+def blocked_miqp_controller(slider: SliderParams | None = None, settings: MPCSettings | None = None,
+                            blocks=None, n_threads: int = 2, eps: float = BLOCKED_MIQP_EPS,
+                            polish_margin: float = BLOCKED_MIQP_POLISH_MARGIN) -> CFOMController:
+    """The exact blocked MIQP of ``miqp.MIQPController`` (solver "bnb", blocks [1, 1, N - 2]
+    by default) as one C tick: the C Family-of-Modes controller with every schedule of the
+    blocks as its family set (``families.blocked_families``: 27 at the default blocks), so
+    its least-cost family is the MIQP optimum (enumeration; a mode at step 0 whose first
+    step is infeasible is not solved).  Generated with OSQP at ``eps`` (settings.osqp_eps
+    and osqp_polish are replaced: eps, polishing on) and polishing only the families whose
+    ADMM cost is within ``polish_margin`` of the least one; the run-time settings (h,
+    bounds, epsilon, slider) are those of ``settings``.  ``control`` returns the winning
+    schedule's label as ``family``."""
+    from .families import blocked_families
+
+    settings = (settings or MPCSettings()).with_(osqp_eps=eps, osqp_polish=True)
+    return CFOMController(slider, settings, families=blocked_families(settings.N, blocks), n_threads=n_threads,
+                          polish_margin=polish_margin)
 
 
 def pack_ticks(ticks, N: int):

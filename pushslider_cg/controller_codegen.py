@@ -78,28 +78,42 @@ class ControllerBuildError(RuntimeError):
     """The C controller could not be generated or compiled."""
 
 
-def default_dir(settings: MPCSettings | None = None, families: dict | None = None) -> Path:
+def default_dir(settings: MPCSettings | None = None, families: dict | None = None,
+                polish_margin: float | None = None) -> Path:
     """<build dir>/controller/ for the project's configuration (MPCSettings() and the paper's
     families); another generation-time configuration (OSQP settings, N, weights,
     families) gets its own folder <build dir>/controller-<hash of the configuration>/, so
     that variants do not overwrite each other.  The build dir is native.build_dir(): the
     model's folder in the per-user cache ($PUSHSLIDER_CG_BUILD overrides its root)."""
     base = native.build_dir() / "controller"
-    if settings is None and families is None:
+    if settings is None and families is None and polish_margin is None:
         return base
     settings = settings or MPCSettings()
     fam = dict(families or paper_families(settings.N))
     default = MPCSettings()
-    if _config_id(settings, fam) == _config_id(default, dict(paper_families(default.N))):
+    cid = _config_id(settings, fam, polish_margin)
+    if cid == _config_id(default, dict(paper_families(default.N))):
         return base
-    return base.parent / f"controller-{_config_id(settings, fam)[:10]}"
+    return base.parent / f"controller-{cid[:10]}"
 
 
-def _config_id(settings: MPCSettings, families: dict) -> str:
+def check_polish_margin(polish_margin):
+    """None (polish every family, as the Python runtime) or a finite margin >= 0."""
+    if polish_margin is None:
+        return None
+    m = float(polish_margin)
+    if not (np.isfinite(m) and m >= 0):
+        raise ValueError(f"polish_margin must be None or a finite number >= 0, got {polish_margin!r}")
+    return m
+
+
+def _config_id(settings: MPCSettings, families: dict, polish_margin: float | None = None) -> str:
     """A digest of the generation-time configuration (not of the sources or the model)."""
     cfg = {"N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
            "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings),
            "families": {k: schedule_label(v) for k, v in families.items()}}
+    if polish_margin is not None:  # absent by default: the folders of earlier builds keep their names
+        cfg["polish_margin"] = polish_margin
     return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()
 
 
@@ -120,7 +134,7 @@ def _units(t, settings: MPCSettings):
     return t.units() if settings.osqp_scaling == "units" else None
 
 
-def generation_key(settings: MPCSettings, families: dict) -> dict:
+def generation_key(settings: MPCSettings, families: dict, polish_margin: float | None = None) -> dict:
     """Everything the generated C depends on (the run-time settings excluded).
 
     Besides the settings and the sources, the key holds a digest of what the generator
@@ -135,7 +149,7 @@ def generation_key(settings: MPCSettings, families: dict) -> dict:
     return {
         "N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
         "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings), "osqp_version": osqp.__version__,
-        "families": {k: schedule_label(v) for k, v in families.items()},
+        "families": {k: schedule_label(v) for k, v in families.items()}, "polish_margin": polish_margin,
         "model_sha256": native.manifest()["model_sha256"], "sources_sha256": src.hexdigest(),
         "tables_sha256": _tables_digest(settings, families),
     }
@@ -353,7 +367,7 @@ def _array(ctype: str, name: str, values, per_line: int = 8) -> str:
     return f"static const {ctype} {name}[{n}] = {_fmt(values, kind, per_line)};\n"
 
 
-def _config_header(settings, slider, families, dims, osqp_set, key) -> str:
+def _config_header(settings, slider, families, dims, osqp_set, key, polish_margin=None) -> str:
     N = settings.N
     batch = f"pscg_linearize_n{N}" in native.manifest()["functions"]
     lin = f"pscg_linearize_n{N}" if batch else "pscg_linearize"
@@ -401,6 +415,8 @@ def _config_header(settings, slider, families, dims, osqp_set, key) -> str:
         f"#define PSCG_FOM_OSQP_RHO {float(osqp_set.get('rho', 0.1))!r}",
         f"#define PSCG_FOM_OSQP_EPS {float(osqp_set['eps_abs'])!r}",
         f"#define PSCG_FOM_POLISHING {int(bool(osqp_set['polishing']))}",
+        "/* < 0: polish every solved family; >= 0: only those of cost <= J_min (1 + margin) */",
+        f"#define PSCG_FOM_POLISH_MARGIN {-1.0 if polish_margin is None else float(polish_margin)!r}",
         f"#define PSCG_FOM_FS_ROWS {qp.FIRST_STEP_ROWS}  /* first-step half-planes per family (qp.py) */",
         f"#define PSCG_FOM_FS_TOL {qp.FIRST_STEP_TOL!r}",
         "",
@@ -504,15 +520,18 @@ clean:
 
 # --------------------------------------------------------------------------- generate
 def generate(out_dir: Path | None = None, slider: SliderParams | None = None, settings: MPCSettings | None = None,
-             families: dict | None = None) -> dict:
+             families: dict | None = None, polish_margin: float | None = None) -> dict:
     """Write the controller's sources into out_dir (default default_dir(settings, families):
     <build dir>/controller/ for the project's configuration); returns
-    the generation record (also written as controller.json)."""
+    the generation record (also written as controller.json).  polish_margin: None (default)
+    polishes every solved family, as the Python runtime; a margin >= 0 polishes only the
+    families whose ADMM cost is <= J_min (1 + margin) (pscg_fom.c polish_near_best)."""
     slider, settings = slider or SliderParams(), settings or MPCSettings()
+    polish_margin = check_polish_margin(polish_margin)
     ctrl = FOMController(slider, settings, families)
     families = ctrl.families
-    out = Path(out_dir or default_dir(settings, dict(families)))
-    key = generation_key(settings, families)
+    out = Path(out_dir or default_dir(settings, dict(families), polish_margin))
+    key = generation_key(settings, families, polish_margin)
     x0, Xs, Us = _nominal(settings)
     ctrl.prepare(x0, Xs, Us)
     rng = np.random.default_rng(0)
@@ -555,7 +574,8 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
             kktnz_max=max(len(k[3]) for k in kkts.values()),
             lnz_max=max(k[5] for k in kkts.values()),
             offset=dict(ctrl.data.offset), set_off=ctrl.data.buf.size, buf_n=ctrl.data.buf.size + 6)
-        (tmp / "pscg_fom_config.h").write_text(_config_header(settings, slider, families, dims, oset, key))
+        (tmp / "pscg_fom_config.h").write_text(_config_header(settings, slider, families, dims, oset, key,
+                                                                       polish_margin))
         (tmp / "pscg_fom_tables.c").write_text(_tables_source(families, tables, kkts, ctrl.templates, key, settings))
         for name in HAND_WRITTEN:
             shutil.copy2(CSRC / name, tmp / name)
@@ -639,27 +659,28 @@ def _run(cmd, cwd):
         raise ControllerBuildError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
 
 
-def is_current(out: Path, settings: MPCSettings, families: dict) -> bool:
+def is_current(out: Path, settings: MPCSettings, families: dict, polish_margin: float | None = None) -> bool:
     stamp = out / "build.stamp"
     if not stamp.exists() or not (out / LIBRARY).exists() or not (out / HARNESS).exists():
         return False
-    want = json.loads(json.dumps(generation_key(settings, families), sort_keys=True))
+    want = json.loads(json.dumps(generation_key(settings, families, polish_margin), sort_keys=True))
     return json.loads(stamp.read_text()) == want
 
 
 def ensure(slider: SliderParams | None = None, settings: MPCSettings | None = None, families: dict | None = None,
-           out_dir: Path | None = None) -> Path:
+           out_dir: Path | None = None, polish_margin: float | None = None) -> Path:
     """The folder of a compiled controller for these generation-time settings (generated
     and compiled when missing or out of date); by default default_dir(settings, families).
     The run-time settings (h, bounds, epsilon, slider, n_threads) do not matter here."""
     settings = settings or MPCSettings()
     fam = dict(families or paper_families(settings.N))
-    out = Path(out_dir or default_dir(settings, fam))
-    if not is_current(out, settings, fam):
+    polish_margin = check_polish_margin(polish_margin)
+    out = Path(out_dir or default_dir(settings, fam, polish_margin))
+    if not is_current(out, settings, fam, polish_margin):
         # one build per folder at a time: another process building it is waited for
         with native.build_lock(out.parent, f".{out.name}.lock"):
-            if not is_current(out, settings, fam):
-                generate(out, slider, settings, fam)
+            if not is_current(out, settings, fam, polish_margin):
+                generate(out, slider, settings, fam, polish_margin)
                 build(out)
     return out
 

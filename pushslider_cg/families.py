@@ -1,6 +1,7 @@
 """Families of mode schedules (lists of N contact modes, one per horizon step)."""
 from __future__ import annotations
 
+import itertools
 import re
 
 
@@ -65,6 +66,21 @@ def two_phase_families(N: int, kmax: int = 5) -> dict[str, tuple]:
                 if a + b <= N:
                     s = (first,) * a + (second,) * b + ("stick",) * (N - a - b)
                     fam[schedule_label(s)] = s
+    return fam
+
+
+def blocked_families(N: int, blocks=None) -> dict[str, tuple]:
+    """Every schedule that holds one mode per block, 3^len(blocks) of them, by label; blocks
+    default to the MIQP's [1, 1, N - 2] (27 schedules).  As the C controller's family set
+    (ccontroller.CFOMController(..., families=blocked_families(N))) the Family-of-Modes tick
+    is the exact blocked MIQP: the least cost over all of its schedules."""
+    blocks = (1, 1, N - 2) if blocks is None else tuple(int(b) for b in blocks)
+    if not blocks or min(blocks) < 1 or sum(blocks) != N:
+        raise ValueError(f"blocks must be positive lengths summing to N = {N}, got {list(blocks)}")
+    fam = {}
+    for modes in itertools.product(_MODE_NAMES, repeat=len(blocks)):
+        s = tuple(m for m, L in zip(modes, blocks) for _ in range(L))
+        fam[schedule_label(s)] = s
     return fam
 
 

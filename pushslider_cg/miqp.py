@@ -111,9 +111,11 @@ class MIQPSettings:
     blocks: mode blocking: the lengths of the blocks over which the mode is held (sum N);
        "auto" (default) = [1, 1, N - 2]: 3 blocks, 9 binaries, 27 schedules (each of the
        first two steps free, then one mode for the rest); "none" = one block per step
-       (3N binaries).  B-BB on this big-M relaxation explores close to every schedule
-       (the relaxation lets the sticking dynamics run with inputs outside the sticking
-       cone), so the solve time grows like 3^blocks: 27 schedules at N = 35 take ~2-3 s.
+       (3N binaries).  Bonmin's B-BB on this big-M relaxation explores close to every
+       schedule (the relaxation lets the sticking dynamics run with inputs outside the
+       sticking cone), so its solve time grows like 3^blocks: 27 schedules at N = 35 take
+       ~2-3 s; bnb bounds the many-block tree by the perspective relaxation
+       (``perspective.py``): N = 10 unblocked in ~20-30 ms per tick.
        Blocks whose first blocks are longer than 1 (e.g. [1, 4, 30]) make the closed
        loop procrastinate ("stick now, slide over steps 1-4", re-planned every tick) and
        leave a 5 mm offset; single steps first avoid that.  A first block of length 1

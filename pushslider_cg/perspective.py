@@ -40,6 +40,7 @@ import scipy.sparse as sp
 from .model import NMODES
 
 TOL = 1e-10  # Clarabel's gap and feasibility tolerances (the bound is certified anyway)
+LOOSE_TOL = 1e-4  # for a node expected far above the incumbent: its bound needs no more
 MAX_ITER = 60
 # rows the relaxation drops: implied by the copies' rows (the aggregate input and p_y bounds),
 # or made unnecessary by the perspective cost, which already makes the weighted copies vanish
@@ -163,7 +164,7 @@ class PerspectiveRelaxation:
         return sp.csc_matrix((vals, (rows, cols)), shape=(r, self.ncol + self.ng)), np.array(sizes)
 
     def solve(self, key, col_lo, col_hi, T: float, time_limit_s: float | None = None,
-              max_iter: int = MAX_ITER) -> RelaxOut:
+              max_iter: int = MAX_ITER, tol: float = TOL) -> RelaxOut:
         """The node of ``key``: per block None (every mode), a mode, or a tuple of the modes
         still allowed (the others' weights are 0); col_lo / col_hi: the column box in
         original units (``BnBSolver.col_box``); T: the incumbent's cost (inf when none)."""
@@ -225,7 +226,7 @@ class PerspectiveRelaxation:
         Pm = sp.csc_matrix((Pdiag, np.arange(nk), np.arange(nk + 1)), shape=(nk, nk))
         st = clarabel.DefaultSettings()
         st.verbose = False
-        st.tol_gap_abs = st.tol_gap_rel = st.tol_feas = TOL
+        st.tol_gap_abs = st.tol_gap_rel = st.tol_feas = tol
         st.max_iter = int(max_iter)
         if time_limit_s is not None:
             st.time_limit = max(float(time_limit_s), 1e-4)

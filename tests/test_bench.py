@@ -34,3 +34,20 @@ def test_bench_rejects_unknown_solvers():
     p = subprocess.run([sys.executable, "-m", "pushslider_cg.bench", "--solvers", "gurobi"],
                        capture_output=True, text=True, cwd=REPO)
     assert p.returncode == 2 and "gurobi" in p.stderr
+
+
+@pytest.mark.slow
+def test_bench_miqp_rows_include_the_c_blocked_tick(tmp_path):
+    out = tmp_path / "m.json"
+    p = subprocess.run([sys.executable, "-m", "pushslider_cg.bench", "--scenarios", "line", "--solvers", "miqp",
+                        "--miqp-ticks", "1", "--ref-ticks", "2", "--json", str(out)],
+                       capture_output=True, text=True, cwd=REPO)
+    assert p.returncode == 0, p.stderr
+    rows = {r["name"]: r for r in json.loads(out.read_text())["results"]}
+    assert "miqp-bnb" in rows
+    c = rows["miqp-c-2t"]  # the C controller builds on the test machines (test_ccontroller)
+    assert c["families"] == 27 and c["n_threads"] == 2 and c["n"] == 3 * rows["miqp-bnb"]["n"]
+    assert 0 < c["median_us"] <= c["p95_us"] <= c["max_us"]
+    # the C tick is the exact blocked MIQP: bnb's schedule, its cost to the QP tolerances
+    assert c["same_schedule_share"] >= 0.99 and c["max_abs_rel_cost_diff"] < 1e-3
+    assert "miqp-c-2t vs miqp-bnb: same schedule on" in p.stdout

@@ -19,7 +19,9 @@ import pytest
 
 from pushslider_cg import bnb
 from pushslider_cg.families import paper_families
+from pushslider_cg.miqp import MIQPSettings
 from pushslider_cg.model import NMODES
+from pushslider_cg.params import MPCSettings
 from test_bnb import Enumeration, _setup, _states
 
 
@@ -129,3 +131,66 @@ def test_relaxation_choice_is_checked():
     s, fom, _ = _setup(4, (1,) * 4)
     with pytest.raises(ValueError, match="relaxation must be one of"):
         bnb.BnBSolver(s, fom.data, (1,) * 4, relaxation="cuts")
+
+
+def test_branching_partitions_the_node_exactly():
+    """Both rules (first deviation from the incumbent, heaviest mode against the rest): every
+    schedule of the node is in exactly one child, none outside it (a gap would lose the
+    optimum, an overlap only time); the first-step check drops step-0 modes it rules out."""
+    rng = np.random.default_rng(9)
+    N = 5
+    for trial in range(200):
+        key = _random_key(rng, N)
+        sets = [_allowed(k) for k in key]
+        free = [b for b in range(N) if len(sets[b]) > 1]
+        if not free:
+            continue
+        lam = {b: rng.dirichlet(np.ones(NMODES)) * np.array([j in sets[b] for j in range(NMODES)]) for b in free}
+        if trial % 3 == 0:  # near a vertex: the deviation rule
+            inc_modes = [int(rng.choice(sets[b])) for b in range(N)]
+            for b in free:
+                lam[b] = np.full(NMODES, 0.0)
+                lam[b][inc_modes[b]] = 0.9
+                others = [j for j in sets[b] if j != inc_modes[b]]
+                lam[b][others[0]] = 0.1
+        else:
+            inc_modes = [int(rng.choice(sets[b])) for b in range(N)] if rng.random() < 0.5 else None
+        frac = {b: 1.0 - lam[b].max() for b in free}
+        fs_ok = [True, rng.random() < 0.7, True]
+        stats = {"fs": 0}
+        kids = bnb.BnBSolver._children(key, sets, free, frac, lam, inc_modes, fs_ok, stats)
+        kid_sets = [[_allowed(k) for k in ch] for ch, _ in kids]
+        for sch in itertools.product(*sets):
+            inside = sum(all(m in st for m, st in zip(sch, ks)) for ks in kid_sets)
+            assert inside <= 1, (key, sch, kids)  # no overlap
+            if fs_ok[sch[0]]:
+                assert inside == 1, (key, sch, kids)  # no schedule the first step allows is lost
+        for ks in kid_sets:  # children only narrow the node
+            assert all(set(c) <= set(p) for c, p in zip(ks, sets))
+
+
+def test_a_cold_leaf_that_needs_more_iterations_still_becomes_the_incumbent():
+    """A tick of the paper's targets run (t = 5.16 s: heading 97 deg off the straight nominal
+    to the next target, p_y just beyond its bound): the schedule QPs met for the first time
+    do not converge in OSQP's first 150 iterations.  The search must still take the FOM
+    family's point as its incumbent: without that it ran 9000 QPs in 20 s and returned a
+    schedule 5 % worse than the FOM's.  Reference: the paper families by Clarabel."""
+    from pushslider_cg.fom import FOMController
+    from pushslider_cg.miqp import MIQPController
+    from pushslider_cg.scenarios import straight_nominal
+    from pushslider_cg.solvers import make_solver
+
+    N = 10
+    s = MPCSettings(v_t_max=0.3)
+    x0 = np.array([0.22526692415117847, -0.1118467207638784, -0.1476139413865305, -0.022529669954286506])
+    Xs, Us = straight_nominal(x0[:2], 1.5494646708726396, 0.05, N, s.h)
+    mc = MIQPController(settings=s, miqp=MIQPSettings(N=N, blocks="none", time_limit_s=5.0))
+    mc.control(x0, Xs, Us)
+    res = mc.last_bnb
+    fr = FOMController(settings=s.with_(N=N), families=paper_families(N),
+                       solver_factory=lambda: make_solver("clarabel")).control(x0, Xs, Us)
+    best = min(c for c in fr.costs.values() if np.isfinite(c))
+    assert res.status == "optimal" and res.solve_time_s < 2.0, (res.status, res.solve_time_s)
+    assert res.cost <= best * (1 + 1e-6)
+    assert res.seed_costs["M1"] == pytest.approx(fr.costs["M1"], rel=1e-6)  # the cold seed was solved
+    assert res.cost == pytest.approx(47.2892586, rel=1e-6)  # Bonmin's point on this tick (at its 20 s limit)

@@ -372,13 +372,20 @@ static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_w
 }
 
 /* ---------------------------------------------------------------- 3. one family */
+/* The solver's (possibly polished) solution and cost in SI units (ScaledSolver.solve). */
+static void take_solution(pscg_fom_family_work *fw, const OSQPSolver *s) {
+  int j;
+  fw->cost = s->info->obj_val * pscg_fom_cost_unit;
+  for (j = 0; j < NZ; ++j) fw->z[j] = s->solution->x[j] * pscg_fom_col_unit[j];
+}
+
+
 /* Update, solve and polish family f from its gathers; writes only c->fam[f] and the
  * family's workspace (so families may run in different threads at once). */
 static void solve_family(pscg_fom *c, int f) {
   const pscg_fom_family *F = &pscg_fom_families[f];
   pscg_fom_family_work *fw = &c->fam[f];
   OSQPSolver *s = F->solver;
-  int j;
   fw->solved = 0;
   fw->cost = NAN;
   fw->iterations = 0;
@@ -399,10 +406,29 @@ static void solve_family(pscg_fom *c, int f) {
   fw->status = (int)s->info->status_val;
   fw->iterations = (int)s->info->iter;
   if (s->info->status_val != OSQP_SOLVED) return;
-  if (PSCG_FOM_POLISHING) fw->polish = polish(fw, F, s);
-  fw->cost = s->info->obj_val * pscg_fom_cost_unit;
-  for (j = 0; j < NZ; ++j) fw->z[j] = s->solution->x[j] * pscg_fom_col_unit[j];
+  if (PSCG_FOM_POLISHING && PSCG_FOM_POLISH_MARGIN < 0) fw->polish = polish(fw, F, s);
+  take_solution(fw, s);
   fw->solved = 1;
+}
+
+/* With PSCG_FOM_POLISH_MARGIN >= 0 (a generation-time choice; the Python runtime polishes
+ * every family): after the ADMM solves, polish only the solved families whose cost is
+ * within the margin of the least one (cost <= J_min (1 + margin)).  The others cannot win
+ * unless their ADMM cost is off by more than about margin J_min / 2, and polishing is a
+ * third of a family's solve at eps 1e-4.  Serial, in family order, after every solve:
+ * the results do not depend on the thread count. */
+static void polish_near_best(pscg_fom *c) {
+  double level = INFINITY;
+  int f;
+  for (f = 0; f < PSCG_FOM_NFAM; ++f)
+    if (c->fam[f].solved && c->fam[f].cost < level) level = c->fam[f].cost;
+  level *= 1.0 + PSCG_FOM_POLISH_MARGIN;
+  for (f = 0; f < PSCG_FOM_NFAM; ++f) {
+    pscg_fom_family_work *fw = &c->fam[f];
+    if (!fw->solved || !(fw->cost <= level)) continue;
+    fw->polish = polish(fw, &pscg_fom_families[f], pscg_fom_families[f].solver);
+    take_solution(fw, pscg_fom_families[f].solver);
+  }
 }
 
 /* ---------------------------------------------------------------- 5. the worker pool */
@@ -581,6 +607,7 @@ int pscg_fom_tick(pscg_fom *c, const double *x0, const double *Xs, const double 
   c->ticks++;
   for (f = 0; f < PSCG_FOM_NFAM; ++f) gather(c, f);
   solve_all(c);
+  if (PSCG_FOM_POLISHING && PSCG_FOM_POLISH_MARGIN >= 0) polish_near_best(c);
   for (f = 0; f < PSCG_FOM_NFAM; ++f) { /* in family order, whichever thread solved it */
     const pscg_fom_family_work *fw = &c->fam[f];
     r->cost[f] = fw->cost;

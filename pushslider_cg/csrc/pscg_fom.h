@@ -75,7 +75,8 @@ extern "C" {
 
 /* pscg_fom_result.polish[f] */
 #define PSCG_FOM_POLISH_FAILED (-1)      /* the ADMM solution is kept (as OSQP does) */
-#define PSCG_FOM_POLISH_NOT_PERFORMED 0  /* not solved, no active set, or polishing off */
+#define PSCG_FOM_POLISH_NOT_PERFORMED 0  /* not solved, no active set, polishing off, or its cost
+                                         * beyond PSCG_FOM_POLISH_MARGIN of the best (when >= 0) */
 #define PSCG_FOM_POLISH_SUCCESS 1
 
 typedef struct {
