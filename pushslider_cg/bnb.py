@@ -35,8 +35,8 @@ Two engines share this QP and the search:
   hull with each step's cost moved onto its copies as sum_j |Z^j|^2 / lambda_j, a
   second-order cone program (Clarabel).  The hull QP's cost on the aggregates lets a small
   weight of sliding pass almost for free; measured on 46 ticks at N = 10 its root bound is
-  41-96 % of the optimum, the perspective's 98.3-100 %, and the search needs 1-88 nodes per
-  tick instead of ~1000 after a push.  ``relaxation = "hull"`` keeps the hull QP (one OSQP
+  41-96 % of the optimum, the perspective's 98.3-100 %; in closed loop the search needs a
+  median of 13-15 QPs and relaxations per tick (p95 43 after a push) instead of ~1000.  ``relaxation = "hull"`` keeps the hull QP (one OSQP
   workspace; a node fixes weights through the bounds of their rows, warm-started from its
   parent).  Leaves are the schedules' own QPs (QPTemplates, cached across ticks).
   Branching: on the earliest fractional step; near the incumbent s* ("first deviation": the
