@@ -891,11 +891,12 @@ class BnBSolver:
             take(bm, out)
             return out.cost if out.status == "optimal" else np.inf
 
-        seed_list = dict(seeds or {})
-        if self.last_schedule is not None:
-            sh = shifted(expand(self.last_schedule, self.blocks), self.blocks)
-            if sh is not None:
+        seed_list = {}
+        if self.last_schedule is not None:  # first: in closed loop it is usually the optimum,
+            sh = shifted(expand(self.last_schedule, self.blocks), self.blocks)  # so the seeds
+            if sh is not None:  # after it rarely improve on it (each improvement is re-solved)
                 seed_list["shifted"] = expand(sh, self.blocks)
+        seed_list.update({k: v for k, v in (seeds or {}).items() if k != "shifted"})
         for label, s in seed_list.items():
             bm = to_blocks(tuple(int(MODES.index(m)) if isinstance(m, str) else int(m) for m in s), self.blocks)
             if bm is not None:

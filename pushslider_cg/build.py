@@ -2,6 +2,7 @@
 
     python -m pushslider_cg.build                  # the model library (compiled once per model)
     python -m pushslider_cg.build --controller     # also the C Family-of-Modes controller
+    python -m pushslider_cg.build --blocked-miqp   # also the exact blocked MIQP as a C controller
     python -m pushslider_cg.build --path controller   # print one folder only (for scripts)
 
 The runtime builds the same on first use; this command does it ahead of time and prints
@@ -20,7 +21,7 @@ from pathlib import Path
 
 from . import native
 
-WHAT = ("generated", "model", "controller")
+WHAT = ("generated", "model", "controller", "blocked-miqp")
 
 
 def model_link_line(gen: Path) -> str:
@@ -43,23 +44,36 @@ def build_model(force: bool = False) -> tuple[Path, str]:
     return lib, f"compiled in {time.perf_counter() - t0:.1f} s"
 
 
-def build_controller(force: bool = False) -> tuple[Path, str]:
-    """(folder of the project-configuration C controller, what happened)."""
+def _controller_config(kind: str):
+    """(settings, families, polish_margin) of a C controller this command builds: the
+    project's ("controller": the paper's families) or the exact blocked MIQP ("blocked-miqp":
+    every schedule of [1, 1, N-2], ``ccontroller.blocked_miqp_controller``'s settings)."""
+    from .families import blocked_families, paper_families
+    from .params import MPCSettings
+
+    settings = MPCSettings()
+    if kind == "blocked-miqp":
+        from .ccontroller import BLOCKED_MIQP_EPS, BLOCKED_MIQP_POLISH_MARGIN
+
+        return (settings.with_(osqp_eps=BLOCKED_MIQP_EPS, osqp_polish=True), blocked_families(settings.N),
+                BLOCKED_MIQP_POLISH_MARGIN)
+    return settings, dict(paper_families(settings.N)), None
+
+
+def build_controller(force: bool = False, kind: str = "controller") -> tuple[Path, str]:
+    """(folder of the C controller of ``kind`` (``_controller_config``), what happened)."""
     from . import controller_codegen  # imports osqp's code generation: only when asked
 
-    folder = controller_codegen.default_dir()
+    settings, families, margin = _controller_config(kind)
+    folder = controller_codegen.default_dir(settings, families, margin)
     if force:
         import shutil
 
         shutil.rmtree(folder, ignore_errors=True)
-    from .families import paper_families
-    from .params import MPCSettings
-
-    settings = MPCSettings()
-    if controller_codegen.is_current(folder, settings, dict(paper_families(settings.N))):
+    if controller_codegen.is_current(folder, settings, families, margin):
         return folder, "up to date"
     t0 = time.perf_counter()
-    folder = controller_codegen.ensure()
+    folder = controller_codegen.ensure(settings=settings, families=families, polish_margin=margin)
     return folder, f"generated and compiled in {time.perf_counter() - t0:.1f} s"
 
 
@@ -68,6 +82,9 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--controller", action="store_true",
                     help="also generate and compile the C controller (OSQP code generation, the project's settings)")
+    ap.add_argument("--blocked-miqp", action="store_true",
+                    help="also the exact blocked MIQP as a C controller (every schedule of the blocks [1, 1, N-2] "
+                         "as its families; docs/embedding.md)")
     ap.add_argument("--rebuild", action="store_true", help="compile again even when up to date")
     ap.add_argument("--path", choices=WHAT, default=None,
                     help="print only this folder / file (building what it needs) and nothing else")
@@ -88,6 +105,12 @@ def main(argv=None) -> int:
             if args.path == "controller":
                 print(ctrl)
                 return 0
+        blocked = None
+        if args.blocked_miqp or args.path == "blocked-miqp":
+            blocked, bhow = build_controller(args.rebuild, "blocked-miqp")
+            if args.path == "blocked-miqp":
+                print(blocked)
+                return 0
     except (RuntimeError, OSError) as e:  # NativeBuildError, ControllerBuildError (RuntimeErrors), disk
         print(f"error: {e}", file=sys.stderr)
         return 1
@@ -97,6 +120,9 @@ def main(argv=None) -> int:
     if ctrl is not None:
         print(f"C controller       {ctrl}  (libpscg_fom.so, pscg_fom.h; {chow})")
         print(f"  your program:    {controller_link_line(ctrl)}")
+    if blocked is not None:
+        print(f"blocked MIQP (C)   {blocked}  (27 families; {bhow})")
+        print(f"  your program:    {controller_link_line(blocked)}")
     print(f"cache root         {native.cache_root()}  (${native.ENV_BUILD} overrides)")
     return 0
 

@@ -102,3 +102,36 @@ def test_threads_do_not_change_the_blocked_tick(sampled):
             out.append(c.replay(ticks))
     for key in ("u", "family", "cost", "polish", "iterations"):
         np.testing.assert_array_equal(out[0][key], out[1][key])
+
+
+@pytest.mark.slow
+def test_a_c_program_runs_the_blocked_miqp_built_by_the_build_command(tmp_path, capsys):
+    """The C tick without Python at run time: `python -m pushslider_cg.build --path
+    blocked-miqp` builds the 27-family controller and prints its folder; the project's C
+    example, compiled strict against it, runs the line task.  Its first input and schedule
+    are the Python bnb optimum's; the loop meets the line task's success rule."""
+    import shutil
+    import subprocess
+    from pathlib import Path
+
+    from conftest import line_nominal
+    from pushslider_cg import build
+
+    assert build.main(["--path", "blocked-miqp"]) == 0
+    folder = Path(capsys.readouterr().out.strip())
+    assert "#define PSCG_FOM_NFAM 27" in (folder / "pscg_fom_config.h").read_text()
+    repo = Path(__file__).resolve().parents[1]
+    shutil.copy(repo / "examples" / "embed_c" / "ctrl_demo.c", tmp_path / "my_ctrl.c")
+    cc = shutil.which("cc") or shutil.which("gcc")
+    subprocess.run([cc, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", f"-I{folder}", "my_ctrl.c",
+                    f"-L{folder}", "-lpscg_fom", f"-Wl,-rpath,{folder}", "-pthread", "-lm"], cwd=tmp_path, check=True)
+    out = subprocess.run([str(tmp_path / "a.out"), "200"], capture_output=True, text=True, timeout=120, check=True).stdout
+    rows = {r.split()[0]: r.split()[1:] for r in out.splitlines()}
+    x0, u_c, label = np.array(rows["first"][:4], float), np.array(rows["first"][4:6], float), rows["first"][6]
+    s = MPCSettings()
+    Xs, Us = line_nominal(0.0, N, s.h)
+    mc = MIQPController(settings=s, miqp=MIQPSettings(solver="bnb"))
+    r = mc.control(x0, Xs, Us)
+    assert label == r.family and np.max(np.abs(u_c - r.u)) <= 1e-5, (label, r.family, u_c, r.u)
+    final = np.array(rows["final"][:4], float)
+    assert abs(final[1]) < 1e-3 and abs(np.degrees(final[2])) < 1.0 and rows["final"][5] == "0", final
