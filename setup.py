@@ -3,7 +3,7 @@
 The top-level generated/ folder stays the one source of truth (written by
 `python build_codegen.py`, checked by its --check).  At build time its files are copied
 into the build tree as pushslider_cg/_generated/, where the installed runtime finds them
-(pushslider_cg.native.generated_dir); nothing is copied into the source tree and no
+(pushslider_cg.dynamics.native.generated_dir); nothing is copied into the source tree and no
 second copy is committed.  Everything else is configured in pyproject.toml.
 """
 from __future__ import annotations

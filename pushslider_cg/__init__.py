@@ -21,28 +21,31 @@ Everything but the settings classes is imported on first use, so ``import
 pushslider_cg`` stays cheap and never imports matplotlib.
 """
 
-from .params import MPCSettings, SliderParams
+from .dynamics.params import MPCSettings, SliderParams
 
 __version__ = "0.1.0"
 
 # name -> module that defines it (imported on first access, PEP 562)
 _LAZY = {
     # the controller and the plant
-    "FOMController": "fom", "ControlResult": "fom",
-    "Plant": "plant", "StepResult": "plant",
+    "FOMController": "control.fom", "ControlResult": "control.fom",
+    "Plant": "simulation.plant", "StepResult": "simulation.plant",
+    # the exact hybrid MPC (branch and bound over mode schedules, or Bonmin)
+    "MIQPController": "control.miqp", "MIQPSettings": "control.miqp",
     # closed loop and metrics
-    "run_closed_loop": "simulate", "summarize": "simulate", "RunLog": "simulate", "Tick": "simulate",
-    "tick_count": "simulate",
+    "run_closed_loop": "simulation.simulate", "summarize": "simulation.simulate", "RunLog": "simulation.simulate",
+    "Tick": "simulation.simulate", "tick_count": "simulation.simulate",
     # scenarios and nominal trajectories
-    "make_scenario": "scenarios", "straight_nominal": "scenarios", "SCENARIOS": "scenarios",
+    "make_scenario": "simulation.scenarios", "straight_nominal": "simulation.scenarios",
+    "SCENARIOS": "simulation.scenarios",
     # disturbances and the configuration files of the commands
-    "DisturbanceSettings": "disturbances",
+    "DisturbanceSettings": "simulation.disturbances",
     "RunConfig": "config", "load_config": "config",
-    # the generated C controller through ctypes (compiled on first use)
-    "CFOMController": "ccontroller",
+    # the generated C controller through ctypes (compiled on first use), and the blocked MIQP as one
+    "CFOMController": "control.ccontroller", "blocked_miqp_controller": "control.ccontroller",
     # the reference planner (targets / poses: reference = "path") and its tracker
-    "plan_path": "planner", "Plan": "planner", "PlannerSettings": "planner", "Goal": "planner",
-    "PlanningError": "planner", "PathTracker": "tracking",
+    "plan_path": "control.planner", "Plan": "control.planner", "PlannerSettings": "control.planner",
+    "Goal": "control.planner", "PlanningError": "control.planner", "PathTracker": "control.tracking",
 }
 _RENAMED = {"load_config": "load"}  # public name -> name in its module
 

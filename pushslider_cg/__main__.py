@@ -6,10 +6,10 @@ import sys
 COMMANDS = (
     ("run", "one closed-loop experiment (line, targets, ...): summary, trajectory.csv, plots"),
     ("sweep", "Monte Carlo robustness sweep of the FOM controller: runs.csv, aggregate.json, sweep.png"),
-    ("compare", "FOM against the MIQP (Bonmin): the cost gap per sampled tick"),
+    ("compare", "FOM against the exact MIQP (branch and bound, or Bonmin): the cost gap, closed loops"),
     ("bench", "time per control tick, part by part, per QP backend and for the C controller"),
-    ("build", "compile the model library (and --controller: the C controller) ahead of time; where they are"),
-    ("ccontroller", "the generated C controller's tick against the Python one"),
+    ("build", "compile the model library (and --controller, --blocked-miqp: the C controllers) ahead of time"),
+    ("control.ccontroller", "the generated C controller's tick against the Python one"),
 )
 
 

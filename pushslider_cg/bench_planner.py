@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .params import MPCSettings, SliderParams
-from .planner import PlannerSettings, plan_path
+from .dynamics.params import MPCSettings, SliderParams
+from .control.planner import PlannerSettings, plan_path
 
 
 def _goal_sets(rng, n_sets: int, poses: bool) -> list:

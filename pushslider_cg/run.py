@@ -15,9 +15,9 @@ from pathlib import Path
 
 from . import config as config_mod
 from . import user_input
-from .params import SOLVERS
+from .dynamics.params import SOLVERS
 from .progress import ProgressBar
-from .scenarios import SCENARIOS
+from .simulation.scenarios import SCENARIOS
 
 LONG_RUN_TICKS = 20_000  # warn before a run of more ticks than this
 
@@ -89,10 +89,10 @@ def slow_tick_warning(summary: dict) -> str | None:
 def make_controller(cfg: config_mod.RunConfig):
     slider, settings = cfg.model_params(), cfg.mpc_settings()
     if cfg.mode == "fom":
-        from .fom import FOMController
+        from .control.fom import FOMController
 
         return FOMController(slider, settings)
-    from . import miqp  # imported only when asked for
+    from .control import miqp  # imported only when asked for
 
     ms = miqp.MIQPSettings.from_dict(cfg.miqp)
     if ms.solver == "bonmin":
@@ -130,7 +130,7 @@ def format_summary(s: dict) -> str:
         rows += [("final error", f"x {e['x'] * 1e3:+.2f} mm, y {e['y'] * 1e3:+.2f} mm, theta {e['theta_deg']:+.2f} deg"),
                  ("settle time", settle)]
     elif s["scenario"] == "track":
-        from .track import track_rows
+        from .simulation.track import track_rows
 
         rows += track_rows(s)
     else:
@@ -234,8 +234,8 @@ def _print_config(cfg, fmt: str) -> int:
 
 
 def _run(cfg, args, out: Path) -> int:
-    from .plant import Plant
-    from .simulate import run_closed_loop, summarize, tick_count
+    from .simulation.plant import Plant
+    from .simulation.simulate import run_closed_loop, summarize, tick_count
 
     scenario, plant_params = cfg.make_scenario(), cfg.plant_params()
     settings = cfg.mpc_settings()
@@ -250,7 +250,7 @@ def _run(cfg, args, out: Path) -> int:
         return 1
     settings = controller.settings
     try:  # a planned reference with obstacles, or a track reference: planned (and reported) before the run
-        from .track import plan_before_run
+        from .simulation.track import plan_before_run
 
         notes = plan_before_run(scenario, cfg.model_params(), settings)
     except ValueError as e:  # no feasible route (planner.PlanningError)

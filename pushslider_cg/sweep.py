@@ -50,7 +50,7 @@ from . import config as config_mod
 from . import user_input
 from . import sweep_engines
 from .progress import ProgressBar
-from .scenarios import SCENARIOS
+from .simulation.scenarios import SCENARIOS
 
 EXAMPLES = """\
 examples:
@@ -282,9 +282,9 @@ def run_one(task) -> dict:
     row = condition_row(cond)
     t0 = time.perf_counter()
     try:
-        from .fom import FOMController
-        from .plant import Plant
-        from .simulate import run_closed_loop, summarize
+        from .control.fom import FOMController
+        from .simulation.plant import Plant
+        from .simulation.simulate import run_closed_loop, summarize
 
         cfg = run_config(base, scenario, cond, dist)
         sc, plant_params, settings = cfg.make_scenario(), cfg.plant_params(), cfg.mpc_settings()

@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
 
-from pushslider_cg import model
-from pushslider_cg.params import SliderParams
-from pushslider_cg.solvers import QPResult
-from pushslider_cg.solvers.base import QPSolver
+from pushslider_cg.dynamics import model
+from pushslider_cg.dynamics.params import SliderParams
+from pushslider_cg.control.solvers import QPResult
+from pushslider_cg.control.solvers.base import QPSolver
 
 
 @pytest.fixture(scope="session")

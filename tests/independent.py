@@ -21,8 +21,8 @@ import math
 import casadi as ca
 import numpy as np
 
-from pushslider_cg import model
-from pushslider_cg.params import MPCSettings, SliderParams
+from pushslider_cg.dynamics import model
+from pushslider_cg.dynamics.params import MPCSettings, SliderParams
 
 MODE_NAMES = ("stick", "slide_up", "slide_down")
 _CACHE: dict = {}
@@ -173,8 +173,8 @@ def solve_qp(P, A, lo, up):
 def stick_rk4(x, u, h, n=20):
     """RK4 of the compiled sticking dynamics, all steps at once: x (4, K) -> (4, K) after h,
     under inputs u (2, K) held over h (the check of every planned nominal)."""
-    from pushslider_cg import native
-    from pushslider_cg.params import SliderParams
+    from pushslider_cg.dynamics import native
+    from pushslider_cg.dynamics.params import SliderParams
 
     K = x.shape[1]
     f = native.load().fn["pscg_dynamics"].map(K)

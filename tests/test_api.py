@@ -19,7 +19,7 @@ REPO = Path(__file__).resolve().parent.parent
 
 def test_import_is_lazy_and_never_imports_matplotlib():
     code = ("import sys, pushslider_cg as ps\n"
-            "heavy = [m for m in ('pushslider_cg.fom', 'pushslider_cg.native', 'casadi', 'matplotlib') if m in sys.modules]\n"
+            "heavy = [m for m in ('pushslider_cg.control.fom', 'pushslider_cg.dynamics.native', 'casadi', 'matplotlib') if m in sys.modules]\n"
             "assert not heavy, heavy\n"
             "ps.FOMController, ps.Plant, ps.run_closed_loop, ps.straight_nominal, ps.summarize\n"
             "assert 'matplotlib' not in sys.modules\n")
@@ -64,7 +64,7 @@ def test_slider_takes_c_as_in_toml_and_c_override_as_before():
     with pytest.raises(ValueError, match="c must be positive"):
         ps.SliderParams(c=-1)
     # the same keys as [plant] / [model]
-    from pushslider_cg.params import SLIDER_KEYS
+    from pushslider_cg.dynamics.params import SLIDER_KEYS
 
     assert set(inspect.signature(ps.SliderParams).parameters) - {"c_override"} == set(SLIDER_KEYS)
 
@@ -87,7 +87,7 @@ def test_straight_nominal_against_the_line_it_describes():
     x = Xs[:, 0]
     step = ps.Plant().step(x, Us[:, 0], h)
     np.testing.assert_allclose(step.x, Xs[:, 1], atol=1e-12)
-    from pushslider_cg.scenarios import _straight_nominal
+    from pushslider_cg.simulation.scenarios import _straight_nominal
 
     assert _straight_nominal is ps.straight_nominal  # the former private name still works
     for bad, needle in [((N, 0.0), "h must be positive"), ((0, h), "N must be an integer >= 1")]:
@@ -156,7 +156,7 @@ def test_model_doc_derives_and_lists_the_corrections():
                    "[I + h A_j]", "epsilon = 0.005", "p_y_max = 0.0225", "0.382598 a", "radians"):
         assert needle in doc, needle
     # the figures it quotes are what this code computes
-    from pushslider_cg import native
+    from pushslider_cg.dynamics import native
 
     g = np.asarray(native.load().fn["pscg_dynamics"](np.zeros(4), [0.05, 0], ps.SliderParams().vector())[1]).ravel()
     assert f"+{g[0]:.4f}, {g[1]:.4f}" in doc
@@ -168,7 +168,7 @@ def test_model_doc_derives_and_lists_the_corrections():
 def test_the_example_says_how_to_build_the_c_controller_when_it_cannot(monkeypatch, capsys):
     import importlib.util
 
-    from pushslider_cg import ccontroller, controller_codegen
+    from pushslider_cg.control import ccontroller, controller_codegen
 
     spec = importlib.util.spec_from_file_location("api_example", REPO / "examples" / "api_example.py")
     example = importlib.util.module_from_spec(spec)

@@ -23,11 +23,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pushslider_cg import controller_codegen, plant, scenarios, simulate
-from pushslider_cg.ccontroller import CFOMController, closed_loop_ticks, stats_ms, python_tick_times, write_ticks
-from pushslider_cg.fom import FOMController
-from pushslider_cg.params import MPCSettings, SliderParams
-from pushslider_cg.simulate import RunLog, Tick
+from pushslider_cg.control import controller_codegen
+from pushslider_cg.simulation import plant, scenarios, simulate
+from pushslider_cg.control.ccontroller import CFOMController, closed_loop_ticks, stats_ms, python_tick_times, write_ticks
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.dynamics.params import MPCSettings, SliderParams
+from pushslider_cg.simulation.simulate import RunLog, Tick
 
 REPO = Path(__file__).resolve().parent.parent
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pushslider_cg import codegen, native
+from pushslider_cg.dynamics import codegen, native
 
 REPO = Path(__file__).resolve().parent.parent
 GEN = REPO / "generated"
@@ -21,7 +21,7 @@ def test_generation_is_deterministic():
         if f.name.endswith((".c", ".h")):
             head = f.text.splitlines()[:5]
             assert any("model sha256" in line for line in head), f.name
-            assert any("pushslider_cg/model.py" in line for line in head), f.name
+            assert any("pushslider_cg/dynamics/model.py" in line for line in head), f.name
 
 
 def test_committed_sources_are_current():
@@ -86,8 +86,8 @@ def test_compiled_functions_match_sx(tmp_path):
 
 
 def test_runtime_does_not_import_the_generator():
-    code = ("import sys, numpy as np; import pushslider_cg.fom, pushslider_cg.plant as p;"
-            "p.xdot([0,0,0,0],[0.05,0]); print('pushslider_cg.codegen' in sys.modules)")
+    code = ("import sys, numpy as np; import pushslider_cg.control.fom, pushslider_cg.simulation.plant as p;"
+            "p.xdot([0,0,0,0],[0.05,0]); print('pushslider_cg.dynamics.codegen' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO)
     assert out.returncode == 0, out.stderr
     assert out.stdout.strip() == "False"

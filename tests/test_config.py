@@ -9,9 +9,10 @@ from pathlib import Path
 
 import pytest
 
-from pushslider_cg import config, run, scenarios
-from pushslider_cg.disturbances import DisturbanceSettings
-from pushslider_cg.params import MPCSettings, SliderParams
+from pushslider_cg import config, run
+from pushslider_cg.simulation import scenarios
+from pushslider_cg.simulation.disturbances import DisturbanceSettings
+from pushslider_cg.dynamics.params import MPCSettings, SliderParams
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -158,7 +159,7 @@ def test_python_api_rejects_bad_input_naming_the_field(make, needle):
 
 
 def test_controller_rejects_a_p_y_bound_beyond_the_face():
-    from pushslider_cg.fom import FOMController
+    from pushslider_cg.control.fom import FOMController
 
     with pytest.raises(ValueError, match=r"mpc.p_y_max \(0.03 m\) lies beyond the face"):
         FOMController(SliderParams(b=0.05), MPCSettings(p_y_max=0.03))

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pushslider_cg import native
+from pushslider_cg.dynamics import native
 
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLE = REPO / "examples" / "embed_c"

@@ -18,8 +18,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pushslider_cg import model  # noqa: E402
-from pushslider_cg.params import SliderParams  # noqa: E402
+from pushslider_cg.dynamics import model  # noqa: E402
+from pushslider_cg.dynamics.params import SliderParams  # noqa: E402
 
 N_POINTS = 200
 REL_STEP = 1e-6

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 
 from conftest import line_nominal
-from pushslider_cg import miqp as miqp_mod
-from pushslider_cg.families import (family_set, k_step_families, paper_families, parse_label, schedule_label,
+from pushslider_cg.control import miqp as miqp_mod
+from pushslider_cg.control.families import (family_set, k_step_families, paper_families, parse_label, schedule_label,
                                     two_phase_families)
-from pushslider_cg.fom import FOMController
-from pushslider_cg.miqp import MIQPController, MIQPSettings, bonmin_available
-from pushslider_cg.params import MPCSettings
-from pushslider_cg.solvers import make_solver
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.control.miqp import MIQPController, MIQPSettings, bonmin_available
+from pushslider_cg.dynamics.params import MPCSettings
+from pushslider_cg.control.solvers import make_solver
 
 needs_bonmin = pytest.mark.skipif(
     not bonmin_available(), reason="CasADi's Bonmin plugin is not available (casadi.has_nlpsol('bonmin') is False)")
@@ -224,9 +224,9 @@ def test_time_out_falls_back_to_fom():
 def test_default_miqp_closed_loop_recovers_from_the_papers_perturbation():
     """The MIQP controller as `--mode miqp` runs it (the default solver), N = 15, blocks
     1, 1, 13, on the paper's line with its perturbation: |y| < 2 mm, |theta| < 2 deg at the end."""
-    from pushslider_cg.plant import Plant
-    from pushslider_cg.scenarios import LineScenario
-    from pushslider_cg.simulate import run_closed_loop
+    from pushslider_cg.simulation.plant import Plant
+    from pushslider_cg.simulation.scenarios import LineScenario
+    from pushslider_cg.simulation.simulate import run_closed_loop
 
     sc = LineScenario(duration=3.5)
     ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=15, blocks=[1, 1, 13]))
@@ -243,9 +243,9 @@ def test_default_miqp_closed_loop_recovers_from_the_papers_perturbation():
 def test_closed_loop_line_stabilises():
     """MIQP MPC (N = 10, blocks 1, 9: 9 schedules) in closed loop: the perturbation (early, so
     the run is short: 26 perturbed ticks, ~10 s CPU) decays steadily, without a FOM fallback."""
-    from pushslider_cg.plant import Plant
-    from pushslider_cg.scenarios import LineScenario
-    from pushslider_cg.simulate import run_closed_loop
+    from pushslider_cg.simulation.plant import Plant
+    from pushslider_cg.simulation.scenarios import LineScenario
+    from pushslider_cg.simulation.simulate import run_closed_loop
 
     sc = LineScenario(duration=0.9, perturb_at_x=0.005, perturbation=(0.0, 0.005, 8.0, 0.0))
     ctl = MIQPController(settings=MPCSettings(), miqp=MIQPSettings(N=10, blocks=[1, 9], solver="bonmin"))

@@ -25,8 +25,8 @@ from scipy.integrate import dblquad
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pushslider_cg import model  # noqa: E402
-from pushslider_cg.params import SliderParams, mean_radius_rectangle  # noqa: E402
+from pushslider_cg.dynamics import model  # noqa: E402
+from pushslider_cg.dynamics.params import SliderParams, mean_radius_rectangle  # noqa: E402
 
 ATOL = 1e-9          # velocities are ~0.1 m/s
 MARGIN = 1e-7        # keep samples this far from a motion-cone boundary (mode ambiguous)

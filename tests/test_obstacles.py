@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 
 from pushslider_cg import config as config_mod
-from pushslider_cg import references as refs
-from pushslider_cg.fom import FOMController
-from pushslider_cg.obstacles import clearance, plan_clear_route
-from pushslider_cg.params import MPCSettings, SliderParams
-from pushslider_cg.planner import PlannerSettings, PlanningError, check_goals, plan_path
-from pushslider_cg.plant import Plant
-from pushslider_cg.simulate import run_closed_loop, summarize
+from pushslider_cg.control import references as refs
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.control.obstacles import clearance, plan_clear_route
+from pushslider_cg.dynamics.params import MPCSettings, SliderParams
+from pushslider_cg.control.planner import PlannerSettings, PlanningError, check_goals, plan_path
+from pushslider_cg.simulation.plant import Plant
+from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 
 MPC = MPCSettings(v_t_max=0.3)
 SLIDER = SliderParams()

@@ -11,7 +11,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from pushslider_cg.params import SliderParams  # noqa: E402
+from pushslider_cg.dynamics.params import SliderParams  # noqa: E402
 
 FIELDS = ("mu_p", "mu_g", "m", "a", "b", "g")
 BAD_VALUES = [0, 0.0, -1, -1e-12, float("nan"), float("inf"), float("-inf"), "abc", None]

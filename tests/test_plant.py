@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 
-from pushslider_cg import plant
-from pushslider_cg.params import SliderParams
+from pushslider_cg.simulation import plant
+from pushslider_cg.dynamics.params import SliderParams
 
 
 def test_xdot_is_the_models_hybrid_dynamics(sx, slider):

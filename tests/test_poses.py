@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 
 from pushslider_cg import config as config_mod
-from pushslider_cg.fom import FOMController
-from pushslider_cg.plant import Plant
-from pushslider_cg.scenarios import make_scenario
-from pushslider_cg.simulate import run_closed_loop, summarize
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.simulation.plant import Plant
+from pushslider_cg.simulation.scenarios import make_scenario
+from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 
 
 def _run(name, **kw):
@@ -181,7 +181,7 @@ def _attached(name, **kw):
 def test_a_stalled_slider_gets_a_new_plan():
     """The slider does not move (the MPC settled on u ~ 0): after STALL_S the scenario replans
     from where it is, and only then."""
-    from pushslider_cg.scenarios import STALL_S
+    from pushslider_cg.simulation.scenarios import STALL_S
 
     sc, mpc = _attached("targets", targets=[[0.2, 0.0]])
     x = np.array([0.01, 0.012, 0.1, 0.015])  # 12 mm beside the path, contact off-centre: not far enough to replan

@@ -8,13 +8,14 @@ import numpy as np
 import pytest
 
 from conftest import FailingSolver, line_nominal
-from pushslider_cg import run, scenarios, simulate
-from pushslider_cg.disturbances import DisturbanceSettings
-from pushslider_cg.fom import FOMController
-from pushslider_cg.params import SliderParams
-from pushslider_cg.plant import Plant
-from pushslider_cg.solvers import QPResult, make_solver
-from pushslider_cg.solvers.base import QPSolver
+from pushslider_cg import run
+from pushslider_cg.simulation import scenarios, simulate
+from pushslider_cg.simulation.disturbances import DisturbanceSettings
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.dynamics.params import SliderParams
+from pushslider_cg.simulation.plant import Plant
+from pushslider_cg.control.solvers import QPResult, make_solver
+from pushslider_cg.control.solvers.base import QPSolver
 
 H, N = 0.03, 35
 

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from conftest import line_nominal
-from pushslider_cg.fom import FOMController, family_solver
-from pushslider_cg.params import MPCSettings
-from pushslider_cg.solvers import make_solver
-from pushslider_cg.solvers.scaled import ScaledSolver
+from pushslider_cg.control.fom import FOMController, family_solver
+from pushslider_cg.dynamics.params import MPCSettings
+from pushslider_cg.control.solvers import make_solver
+from pushslider_cg.control.solvers.scaled import ScaledSolver
 
 
 @pytest.fixture(scope="module")

@@ -4,9 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from pushslider_cg import plant, scenarios, simulate
-from pushslider_cg.fom import FOMController
-from pushslider_cg.params import MPCSettings
+from pushslider_cg.simulation import plant, scenarios, simulate
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.dynamics.params import MPCSettings
 
 
 def run(name, solver="osqp", **kw):

@@ -6,9 +6,9 @@ import math
 import numpy as np
 import pytest
 
-from pushslider_cg import plant, scenarios, simulate
-from pushslider_cg.fom import FOMController
-from pushslider_cg.params import MPCSettings
+from pushslider_cg.simulation import plant, scenarios, simulate
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.dynamics.params import MPCSettings
 
 # counter-clockwise, 45 deg per leg: headings 0, 45, 90, 135, 180, 225 deg
 LOOP = ((0.12, 0.0), (0.2, 0.08), (0.2, 0.18), (0.12, 0.26), (0.02, 0.26), (-0.06, 0.18))

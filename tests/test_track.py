@@ -14,12 +14,12 @@ import numpy as np
 import pytest
 
 from pushslider_cg import config as config_mod
-from pushslider_cg import native
-from pushslider_cg import references as refs
-from pushslider_cg.fom import FOMController
-from pushslider_cg.params import MPCSettings, SliderParams
-from pushslider_cg.plant import Plant
-from pushslider_cg.simulate import RunLog, Tick, run_closed_loop, summarize
+from pushslider_cg.dynamics import native
+from pushslider_cg.control import references as refs
+from pushslider_cg.control.fom import FOMController
+from pushslider_cg.dynamics.params import MPCSettings, SliderParams
+from pushslider_cg.simulation.plant import Plant
+from pushslider_cg.simulation.simulate import RunLog, Tick, run_closed_loop, summarize
 
 from independent import stick_rk4 as _stick_rk4  # noqa: E402
 
@@ -169,7 +169,7 @@ def test_bad_track_settings(kw, needle):
 
 def test_time_lag_is_measured():
     """A driven path that runs exactly 0.3 s behind the reference has a lag of 0.3 s."""
-    from pushslider_cg.track import _lag
+    from pushslider_cg.simulation.track import _lag
 
     ref = refs.analytic_reference("circle", 0.3, 0.05, 1)
     ts = np.arange(2.0, 15.0, 0.03)

@@ -21,7 +21,7 @@ import pytest
 
 from pushslider_cg import config, run, user_input
 from pushslider_cg.progress import ProgressBar
-from pushslider_cg.simulate import tick_count
+from pushslider_cg.simulation.simulate import tick_count
 
 REPO = Path(__file__).resolve().parent.parent
 ROOT = hasattr(os, "geteuid") and os.geteuid() == 0  # root reads and writes everything
@@ -255,7 +255,7 @@ def test_plant_and_model_take_the_same_slider_keys():
 
 def test_python_api_messages_have_the_same_format():
     from pushslider_cg import DisturbanceSettings, MPCSettings, SliderParams, make_scenario
-    from pushslider_cg.params import settings_from_dict
+    from pushslider_cg.dynamics.params import settings_from_dict
 
     for make, needle in [
         (lambda: SliderParams.from_dict({"mu": 1}, "plant"), "[plant] unknown key 'mu' (did you mean 'mu_p'?)"),
@@ -310,7 +310,7 @@ def test_long_run_warning_text():
 
 def test_long_run_is_announced_before_it_starts(monkeypatch, capsys, tmp_path):
     """``--set mpc.h=1e-5``: the warning is on stderr when the closed loop is entered."""
-    from pushslider_cg import simulate
+    from pushslider_cg.simulation import simulate
 
     class Started(Exception):
         pass
@@ -422,7 +422,7 @@ def test_sweep_without_matplotlib(tmp_path):
 
 
 def test_compare_needs_no_matplotlib():
-    p = cli("", code="import sys; sys.modules['matplotlib'] = None; import pushslider_cg.compare, pushslider_cg.miqp; "
+    p = cli("", code="import sys; sys.modules['matplotlib'] = None; import pushslider_cg.compare, pushslider_cg.control.miqp; "
                      "print('ok')")
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr
 

@@ -63,11 +63,11 @@ import casadi as ca
 import numpy as np
 import scipy.sparse as sp
 
-from . import native
+from ..dynamics import native
 from .families import paper_families, schedule_label
 from .fom import ControlResult, FOMController, check_nominal, check_state
-from .model import MODES, NMODES, NU, NX
-from .params import MPCSettings, SliderParams, check_finite, check_positive, settings_from_dict, settings_to_dict
+from ..dynamics.model import MODES, NMODES, NU, NX
+from ..dynamics.params import MPCSettings, SliderParams, check_finite, check_positive, settings_from_dict, settings_to_dict
 from .qp import HorizonData, QPTemplate, cost_matrix, parse_schedule, unpack
 from .solvers import make_solver
 

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
-from .user_input import check_known, did_you_mean
+from ..user_input import check_known, did_you_mean
 
 __all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "mean_radius_rectangle", "check_positive", "check_finite"]
 

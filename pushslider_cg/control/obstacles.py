@@ -24,7 +24,7 @@ import time
 
 import numpy as np
 
-from .params import check_finite
+from ..dynamics.params import check_finite
 
 MAX_DETOURS = 4  # via points inserted at most
 RING_ANGLES = 16  # candidate via points per ring

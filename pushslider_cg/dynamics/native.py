@@ -34,7 +34,7 @@ import numpy as np
 LIB_NAME = "pscg_model"
 ENV_GENERATED = "PUSHSLIDER_CG_GENERATED"
 ENV_BUILD = "PUSHSLIDER_CG_BUILD"
-_PACKAGE = Path(__file__).resolve().parent
+_PACKAGE = Path(__file__).resolve().parents[1]  # pushslider_cg/ (this file is in dynamics/)
 PACKAGED_GENERATED = _PACKAGE / "_generated"  # wheel / non-editable install (setup.py copies generated/ here)
 CHECKOUT_GENERATED = _PACKAGE.parent / "generated"  # a source checkout (editable install)
 CFLAGS = ["-O2", "-fPIC", "-shared", "-std=c99", "-Wall", "-Wextra", "-Werror"]

@@ -38,8 +38,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .model import NU, NX
-from .params import MPCSettings, SliderParams, check_finite, check_positive
+from ..dynamics.model import NU, NX
+from ..dynamics.params import MPCSettings, SliderParams, check_finite, check_positive
 
 TWO_PI = 2.0 * math.pi
 WORDS = ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")
@@ -111,7 +111,7 @@ def primitives(slider: SliderParams, settings: PlannerSettings, mpc: MPCSettings
 
 
 def _primitives(slider, settings, mpc, model) -> Primitives:
-    from . import native  # the compiled model; imported here so that geometry stays testable
+    from ..dynamics import native  # the compiled model; imported here so that geometry stays testable
 
     f = (model or native.load()).fn["pscg_dynamics"]
     s = slider.vector()

@@ -1,7 +1,7 @@
 """The C Family-of-Modes controller (``controller_codegen``) called from Python via ctypes.
 
 ``CFOMController(slider, settings).control(x0, Xs, Us)`` has the interface of
-:meth:`pushslider_cg.fom.FOMController.control` (it drops into ``simulate.run_closed_loop``)
+:meth:`pushslider_cg.control.fom.FOMController.control` (it drops into ``simulate.run_closed_loop``)
 but the whole tick runs in the generated C: linearisation, gathers, three OSQP solves,
 polish, choice, fallback.  ``time_ticks`` measures the tick in C (clock_gettime around
 each ``pscg_fom_tick``, no Python in the loop).
@@ -17,7 +17,7 @@ released during the tick); results are bit-identical to ``n_threads=1``.  ``clos
 ``blocked_miqp_controller(slider, settings)`` is the exact blocked MIQP as a C tick: every
 schedule of the MIQP's blocks (27 at [1, 1, N - 2]) as the family set.
 
-    python -m pushslider_cg.ccontroller          # C tick vs Python tick on the paper's runs
+    python -m pushslider_cg.control.ccontroller          # C tick vs Python tick on the paper's runs
 """
 from __future__ import annotations
 
@@ -34,8 +34,8 @@ import numpy as np
 
 from . import controller_codegen
 from .fom import check_nominal, check_state
-from .model import NU, NX
-from .params import MPCSettings, SliderParams
+from ..dynamics.model import NU, NX
+from ..dynamics.params import MPCSettings, SliderParams
 
 FALLBACKS = {0: None, 1: "previous plan", 2: "v_n_min straight"}
 OSQP_STATUS = {1: "solved", 2: "solved inaccurate", 3: "primal infeasible", 4: "primal infeasible inaccurate",
@@ -305,7 +305,7 @@ def closed_loop_ticks(scenario_name: str, slider: SliderParams | None = None, se
                       controller=None):
     """(settings, ticks [(x0, Xs, Us)], summary) of a closed-loop run of a scenario with the
     Python FOMController (or `controller`), recording exactly what the controller was given."""
-    from . import plant, scenarios, simulate
+    from ..simulation import plant, scenarios, simulate
     from .fom import FOMController
 
     slider = slider or SliderParams()

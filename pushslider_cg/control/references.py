@@ -33,7 +33,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .params import check_positive
+from ..dynamics.params import check_positive
 
 KINDS = ("eight", "circle", "ellipse", "file")
 DENSE_PER_LAP = 4000  # parameter samples per lap of an analytic curve (arc length by chords)
@@ -137,7 +137,7 @@ def load_waypoints(path, speed: float, laps: int = 1) -> Reference:
     Reference.  ValueError with one line naming the file, the row and the column on a
     missing file or column, a value that is not a finite number, t not strictly increasing,
     fewer than two points, or laps > 1 of a path that does not close."""
-    from .user_input import read_text_file
+    from ..user_input import read_text_file
 
     name = str(path)
     text = read_text_file(path, "scenario.path")
@@ -248,7 +248,7 @@ def _sticking_map(slider) -> np.ndarray:
     from the model (``model.body_twist_from_contact_velocity``, linear in the input)."""
     import casadi as ca
 
-    from . import model
+    from ..dynamics import model
 
     x, s = ca.DM([0, 0, 0, 0]), ca.DM(slider.vector())
     return np.column_stack([np.asarray(ca.evalf(model.body_twist_from_contact_velocity(x, ca.DM(e), s))).ravel()
@@ -276,7 +276,7 @@ def _cone_rows(slider, k: float):
     the fraction k of the motion cone at p_y = 0."""
     import casadi as ca
 
-    from . import model
+    from ..dynamics import model
 
     u = ca.SX.sym("u", 2)
     x = ca.DM([0, 0, 0, 0])

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import native
-from .model import MODE_CODES, NU, NX
-from .params import SliderParams, check_vector
+from ..dynamics import native
+from ..dynamics.model import MODE_CODES, NU, NX
+from ..dynamics.params import SliderParams, check_vector
 
 _DEFAULT = SliderParams()
 

@@ -21,11 +21,11 @@ from dataclasses import dataclass, field, fields
 
 import numpy as np
 
-from .params import check_finite, check_positive
-from .planner import PlannerSettings, check_goals, plan_path
-from .tracking import PathTracker
-from .user_input import check_choice, check_known
-from .obstacles import check_obstacles, plan_clear_route
+from ..dynamics.params import check_finite, check_positive
+from ..control.planner import PlannerSettings, check_goals, plan_path
+from ..control.tracking import PathTracker
+from ..user_input import check_choice, check_known
+from ..control.obstacles import check_obstacles, plan_clear_route
 from .track import TRACK_KEYS, TrackScenario
 
 SCENARIOS = ("line", "targets", "poses", "track")

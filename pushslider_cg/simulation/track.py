@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import references as refs
-from .obstacles import check_obstacles, check_start, clearance_summary, min_clearance
-from .params import check_finite, check_positive
+from ..control import references as refs
+from ..control.obstacles import check_obstacles, check_start, clearance_summary, min_clearance
+from ..dynamics.params import check_finite, check_positive
 
 SETTLE_S = 2.0  # the errors are judged after this long (the start of the reference)
 REST_S = 1.0  # the run lasts the reference and this long at rest at its end
@@ -59,7 +59,7 @@ class TrackScenario:
 
     def __post_init__(self):
         from .scenarios import _vector
-        from .user_input import check_choice
+        from ..user_input import check_choice
 
         check_choice("scenario.reference", self.reference, refs.KINDS)
         self.speed = check_positive("scenario.speed", self.speed)
@@ -128,7 +128,7 @@ class TrackScenario:
 
     def plan_now(self):
         """The feasible nominal for the attached model and settings (planned once)."""
-        from .params import MPCSettings, SliderParams
+        from ..dynamics.params import MPCSettings, SliderParams
 
         slider, mpc = self._slider or SliderParams(), self._mpc or MPCSettings(v_t_max=0.3)
         key = (self.reference, None if self.size is None else str(self.size), self.speed, self.path, self.laps,

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .params import check_finite, settings_from_dict, settings_to_dict
+from ..dynamics.params import check_finite, settings_from_dict, settings_to_dict
 
 __all__ = ["DisturbanceSettings", "Disturbance"]
 

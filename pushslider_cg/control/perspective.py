@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .model import NMODES
+from ..dynamics.model import NMODES
 
 TOL = 1e-10  # Clarabel's gap and feasibility tolerances (the bound is certified anyway)
 LOOSE_TOL = 1e-4  # for a node expected far above the incumbent: its bound needs no more

@@ -72,8 +72,8 @@ import numpy as np
 import osqp
 import scipy.sparse as sp
 
-from .model import MODE_CONE_ROWS, MODES, NMODES, NU, NX
-from .params import MPCSettings
+from ..dynamics.model import MODE_CONE_ROWS, MODES, NMODES, NU, NX
+from ..dynamics.params import MPCSettings
 from .qp import (INPUT_UNITS, LENGTH_UNIT, STATE_UNITS, VELOCITY_UNIT, FirstStepCheck, HorizonData,
                  QPTemplate, TemplateGroup, _Builder, cost_matrix, iu, ix)
 

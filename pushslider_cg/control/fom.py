@@ -10,10 +10,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import native
+from ..dynamics import native
 from .families import paper_families
-from .model import MODES, NU, NX
-from .params import MPCSettings, SliderParams, check_vector
+from ..dynamics.model import MODES, NU, NX
+from ..dynamics.params import MPCSettings, SliderParams, check_vector
 from .qp import FirstStepCheck, HorizonData, QPTemplate, TemplateGroup, unpack
 from .solvers import QPResult, make_solver
 from .solvers.base import QPSolver

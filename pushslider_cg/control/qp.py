@@ -26,9 +26,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
-from . import native
-from .model import MODE_CONE_ROWS, MODES, NCONE, NMODES, NU, NX
-from .params import MPCSettings, SliderParams
+from ..dynamics import native
+from ..dynamics.model import MODE_CONE_ROWS, MODES, NCONE, NMODES, NU, NX
+from ..dynamics.params import MPCSettings, SliderParams
 
 NZ_PER_STEP = NX + NU
 
