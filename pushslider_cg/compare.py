@@ -169,8 +169,10 @@ def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, l
             row.update(bonmin_cost=Jr, bonmin_status=_status_word(rst, rok), bonmin_status_text=rst,
                        bonmin_time_s=rr.solve_times_s["miqp"], bonmin_schedule=rr.family if rok else None,
                        checked=checked, rel_diff=diff, both_trivial=both_trivial,
-                       # the bnb optimum is never above Bonmin's point (any feasible point bounds it)
-                       not_above_bonmin=bool(rok and ok and Jm <= Jr * (1 + 1e-6) + 1e-12))
+                       # the bnb optimum is never above Bonmin's point (any feasible point bounds it);
+                       # None where Bonmin has no point (it failed or found none in time)
+                       not_above_bonmin=(bool(ok and Jm <= Jr * (1 + 1e-6) + 1e-12)
+                                         if rok and np.isfinite(Jr) else None))
         for s, fc in fams.items():
             fr = pr if fc is paper else fc.control(x, Xm, Um)
             Jf = fr.costs[fr.family] if fr.family else float("nan")
@@ -214,7 +216,9 @@ def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, l
                           "rel_diff": r["rel_diff"], "miqp_schedule": r["miqp"]["schedule"],
                           "bonmin_schedule": r["bonmin_schedule"]} for r in chk if abs(r["rel_diff"]) > 1e-6],
             "max_abs_rel_diff": max(diffs) if diffs else None,
-            "never_above_bonmin": all(r["not_above_bonmin"] for r in rows if r["miqp"]["ok"]),
+            "never_above_bonmin": all(r["not_above_bonmin"] for r in rows
+                                      if r["miqp"]["ok"] and r["not_above_bonmin"] is not None),
+            "bonmin_without_point": sum(r["not_above_bonmin"] is None for r in rows),
             "bonmin_solve_s": _times(r["bonmin_time_s"] for r in rows)}
     for s in sets:
         gaps = [r[s]["gap"] for r in rows]
@@ -275,7 +279,9 @@ def format_table(res: dict, sets: list[str]) -> str:
                    f"(max |rel diff| {mx}), {c['both_trivial']} both at J < j_floor, "
                    f"{c['unchecked']} unchecked (Bonmin or the MIQP not proven)"
                    + (f" at t = {c['unchecked_t']}" if c["unchecked"] else "")
-                   + f"; MIQP never above Bonmin's point: {c['never_above_bonmin']}; Bonmin time median "
+                   + f"; MIQP never above Bonmin's point: {c['never_above_bonmin']}"
+                   + (f" (Bonmin without a point on {c['bonmin_without_point']})" if c.get("bonmin_without_point") else "")
+                   + "; Bonmin time median "
                    + (f"{bt['median']:.2f} s, max {bt['max']:.2f} s" if bt["median"] is not None else "-"))
         for d in c["disagree"]:
             out.append(f"  disagree at t = {d['t']}: MIQP {d['miqp_cost']:.9g} ({d['miqp_schedule']}), "
