@@ -66,8 +66,20 @@ def straight_nominal(start_xy, heading: float, v: float, N: int, h: float, t0: f
 _straight_nominal = straight_nominal  # the former, private name
 
 
+class _ConfiguredStart:
+    """The start and the perturbation as configured ([x m, y m, theta deg, p_y m]) as states."""
+
+    def initial_state(self) -> np.ndarray:
+        """x0 of the configuration as a state (theta in rad)."""
+        return _deg_to_rad_state(self.x0)
+
+    def delta(self) -> np.ndarray:
+        """The perturbation as a state difference (theta in rad)."""
+        return _deg_to_rad_state(self.perturbation)
+
+
 @dataclass
-class LineScenario:
+class LineScenario(_ConfiguredStart):
     name: str = "line"
     velocity: float = 0.05
     perturbation: tuple = (0.0, 0.01, 15.0, 0.0)  # [x m, y m, theta deg, p_y m]
@@ -85,15 +97,6 @@ class LineScenario:
 
     def reset(self):
         self.perturbed_at: float | None = None
-
-    def initial_state(self) -> np.ndarray:
-        """x0 [x m, y m, theta deg, p_y m] of the configuration as a state (theta in rad)."""
-        return _deg_to_rad_state(self.x0)
-
-    def delta(self) -> np.ndarray:
-        d = np.array(self.perturbation, float)
-        d[2] = math.radians(d[2])
-        return d
 
     def before_tick(self, t: float, x: np.ndarray) -> tuple[np.ndarray, str | None]:
         """Apply the scripted perturbation; returns (state, event text or None)."""
@@ -113,7 +116,7 @@ class LineScenario:
 
 
 @dataclass(eq=False)
-class _GoalScenario:
+class _GoalScenario(_ConfiguredStart):
     """Shared by ``targets`` and ``poses``: a list of goals, reached in order.
 
     reference = "path" (default): a nominal planned through every goal before the run
@@ -194,15 +197,6 @@ class _GoalScenario:
         self._plan_first_goal = 0
         self._last_goal_pos = None  # distance to the last goal at the previous tick
         self.deviations: list = []  # (t, position m, heading rad) from the nominal, each tick
-
-    def initial_state(self) -> np.ndarray:
-        """x0 [x m, y m, theta deg, p_y m] of the configuration as a state (theta in rad)."""
-        return _deg_to_rad_state(self.x0)
-
-    def delta(self) -> np.ndarray:
-        d = np.array(self.perturbation, float)
-        d[2] = math.radians(d[2])
-        return d
 
     # ---- goals --------------------------------------------------------
     def _goal_error(self, x, i) -> tuple[float, float | None]:
