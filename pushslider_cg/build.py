@@ -22,6 +22,8 @@ from pathlib import Path
 from .dynamics import native
 
 WHAT = ("generated", "model", "controller", "blocked-miqp")
+CONTROLLER_LABELS = {"controller": ("C controller", "libpscg_fom.so, pscg_fom.h"),
+                     "blocked-miqp": ("blocked MIQP (C)", "27 families")}
 
 
 def model_link_line(gen: Path) -> str:
@@ -99,30 +101,23 @@ def main(argv=None) -> int:
         if args.path == "model":
             print(lib)
             return 0
-        ctrl = None
-        if args.controller or args.path == "controller":
-            ctrl, chow = build_controller(args.rebuild)
-            if args.path == "controller":
-                print(ctrl)
-                return 0
-        blocked = None
-        if args.blocked_miqp or args.path == "blocked-miqp":
-            blocked, bhow = build_controller(args.rebuild, "blocked-miqp")
-            if args.path == "blocked-miqp":
-                print(blocked)
-                return 0
+        built = []  # (label, folder, what it is, what happened) of each C controller asked for
+        for kind, wanted in (("controller", args.controller), ("blocked-miqp", args.blocked_miqp)):
+            if wanted or args.path == kind:
+                folder, what_happened = build_controller(args.rebuild, kind)
+                if args.path == kind:
+                    print(folder)
+                    return 0
+                built.append((CONTROLLER_LABELS[kind], folder, what_happened))
     except (RuntimeError, OSError) as e:  # NativeBuildError, ControllerBuildError (RuntimeErrors), disk
         print(f"error: {e}", file=sys.stderr)
         return 1
     print(f"generated sources  {gen}  (model sha256 {sha[:16]})")
     print(f"model library      {lib}  ({how})")
     print(f"  your program:    {model_link_line(gen)}")
-    if ctrl is not None:
-        print(f"C controller       {ctrl}  (libpscg_fom.so, pscg_fom.h; {chow})")
-        print(f"  your program:    {controller_link_line(ctrl)}")
-    if blocked is not None:
-        print(f"blocked MIQP (C)   {blocked}  (27 families; {bhow})")
-        print(f"  your program:    {controller_link_line(blocked)}")
+    for (label, detail), folder, what_happened in built:
+        print(f"{label:<18} {folder}  ({detail}; {what_happened})")
+        print(f"  your program:    {controller_link_line(folder)}")
     print(f"cache root         {native.cache_root()}  (${native.ENV_BUILD} overrides)")
     return 0
 

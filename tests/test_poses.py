@@ -11,7 +11,6 @@ import pytest
 from pushslider_cg import config as config_mod
 from pushslider_cg.control.fom import FOMController
 from pushslider_cg.simulation.plant import Plant
-from pushslider_cg.simulation.scenarios import make_scenario
 from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 
 

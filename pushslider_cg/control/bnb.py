@@ -736,10 +736,9 @@ class BnBSolver:
     # ------------------------------------------------------------ search
     def _perspective_search(self, heap, counter, leaf, threshold, over_limit, fs_ok, stats, inc) -> bool:
         """Best first over nodes bounded by the perspective relaxation (``perspective.py``).
-        A node allows a set of modes per step; it branches on the earliest step whose
-        relaxed weights are off a vertex, in two: the step's heaviest mode alone, and the
-        other modes together (split again only if that node survives), so a step costs two
-        relaxations where the disjunction pruned as a whole.  A node whose weights sit on a
+        A node allows a set of modes per step and is split by ``_children``; a child that
+        deviates from the incumbent is bounded at LOOSE_TOL first (solved tightly only if
+        that does not prune it).  A node whose weights sit on a
         vertex, and the root (rounded), give a schedule solved as a leaf (an exact
         incumbent).  Returns True when a limit stopped the search."""
         from .perspective import LOOSE_TOL, allowed_modes

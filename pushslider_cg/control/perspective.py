@@ -25,9 +25,11 @@ Certified bound.  For the multipliers z of any point (inequalities clipped to >=
 cone's z projected into the cone), weak duality over the column box
   J* >= min_{lo <= x <= hi} (1/2 x' P x + q' x + z' (A x - b)),
 separable for diagonal P; the box is the hull QP's (``BnBSolver.col_box``) and
-0 <= t <= T, T = the incumbent's cost (a point better than it has every t below it).  So
-the bound holds whatever Clarabel's accuracy; with its default tolerances tightened to
-1e-10 it lies within ~1e-9 relative of the relaxation's optimum.
+0 <= t <= T, T = the incumbent's cost (a point better than it has every t below it); each
+cone's multiplier is scaled so that z0 + z1 <= 1, which makes t's reduced cost >= 0, so
+the t's cost nothing in the bound even without an incumbent.  So the bound holds whatever
+Clarabel's accuracy; at tolerance 1e-10 it lies a median 5e-10 (at most 1.2e-5, where
+Clarabel stops "almost solved") below the relaxation's optimum (tests/test_perspective.py).
 """
 from __future__ import annotations
 
@@ -164,7 +166,7 @@ class PerspectiveRelaxation:
         return sp.csc_matrix((vals, (rows, cols)), shape=(r, self.ncol + self.ng)), np.array(sizes)
 
     def solve(self, key, col_lo, col_hi, T: float, time_limit_s: float | None = None,
-              max_iter: int = MAX_ITER, tol: float = TOL) -> RelaxOut:
+              tol: float = TOL) -> RelaxOut:
         """The node of ``key``: per block None (every mode), a mode, or a tuple of the modes
         still allowed (the others' weights are 0); col_lo / col_hi: the column box in
         original units (``BnBSolver.col_box``); T: the incumbent's cost (inf when none)."""
@@ -173,7 +175,7 @@ class PerspectiveRelaxation:
         t0 = time.perf_counter()
         s = self.s
         lh, uh = self._lh, self._uh
-        Ph, c_unit = s.Ph, s.c
+        c_unit = s.c
         # per group: is its mode allowed, and is it the only one of its step
         allow = np.array([[j in allowed_modes(k) for j in range(NMODES)] for k in key])
         g_allowed = allow[self._g_block, self._g_mode]
@@ -227,7 +229,7 @@ class PerspectiveRelaxation:
         st = clarabel.DefaultSettings()
         st.verbose = False
         st.tol_gap_abs = st.tol_gap_rel = st.tol_feas = tol
-        st.max_iter = int(max_iter)
+        st.max_iter = MAX_ITER
         if time_limit_s is not None:
             st.time_limit = max(float(time_limit_s), 1e-4)
         sol = clarabel.DefaultSolver(Pm, qvec, Acl, bcl, cones, st).solve()
