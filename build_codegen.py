@@ -56,7 +56,7 @@ def main(argv=None) -> int:
         lib = native.compile_library(args.out)
         print(f"compiled {lib}")
     if args.controller:
-        from pushslider_cg.control import controller_codegen
+        from pushslider_cg.embedded import controller_codegen
 
         # the controller copies the model sources from native.generated_dir(): point it at --out
         os.environ[native.ENV_GENERATED] = str(args.out.resolve())

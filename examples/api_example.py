@@ -44,7 +44,7 @@ def main() -> None:
     report("FOMController (Python, OSQP)", closed_loop(ps.FOMController(model, settings), plant, x0))
 
     try:
-        from pushslider_cg.control.ccontroller import CFOMController
+        from pushslider_cg.embedded.ccontroller import CFOMController
 
         c_controller = CFOMController(model, settings)  # generated and compiled on first use
     except (RuntimeError, OSError, ImportError) as e:  # no C compiler, no OSQP code generation, ...

@@ -28,10 +28,10 @@ __version__ = "0.1.0"
 # name -> module that defines it (imported on first access, PEP 562)
 _LAZY = {
     # the controller and the plant
-    "FOMController": "control.fom", "ControlResult": "control.fom",
+    "FOMController": "mpc.fom", "ControlResult": "mpc.fom",
     "Plant": "simulation.plant", "StepResult": "simulation.plant",
     # the exact hybrid MPC (branch and bound over mode schedules, or Bonmin)
-    "MIQPController": "control.miqp", "MIQPSettings": "control.miqp",
+    "MIQPController": "miqp", "MIQPSettings": "miqp",
     # closed loop and metrics
     "run_closed_loop": "simulation.simulate", "summarize": "simulation.simulate", "RunLog": "simulation.simulate",
     "Tick": "simulation.simulate", "tick_count": "simulation.simulate",
@@ -42,10 +42,10 @@ _LAZY = {
     "DisturbanceSettings": "simulation.disturbances",
     "RunConfig": "config", "load_config": "config",
     # the generated C controller through ctypes (compiled on first use), and the blocked MIQP as one
-    "CFOMController": "control.ccontroller", "blocked_miqp_controller": "control.ccontroller",
+    "CFOMController": "embedded.ccontroller", "blocked_miqp_controller": "embedded.ccontroller",
     # the reference planner (targets / poses: reference = "path") and its tracker
-    "plan_path": "control.planner", "Plan": "control.planner", "PlannerSettings": "control.planner",
-    "Goal": "control.planner", "PlanningError": "control.planner", "PathTracker": "control.tracking",
+    "plan_path": "planning.planner", "Plan": "planning.planner", "PlannerSettings": "planning.planner",
+    "Goal": "planning.planner", "PlanningError": "planning.planner", "PathTracker": "planning.tracking",
 }
 _RENAMED = {"load_config": "load"}  # public name -> name in its module
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .control.fom import FOMController
+from .mpc.fom import FOMController
 from .dynamics.params import MPCSettings, SliderParams
 from .simulation.plant import Plant
 from .simulation.scenarios import make_scenario, paper_experiment
@@ -108,9 +108,9 @@ def bench_fom(name: str, make_ctrl, states, reps: int, warmup: int) -> tuple[lis
 def reference_tick(slider: SliderParams, settings: MPCSettings):
     """The straightforward tick: plain casadi.Function calls, QPs set up from scratch."""
     from .dynamics import model
-    from .control.qp import HorizonData, QPTemplate
-    from .control.families import paper_families
-    from .control.fom import family_solver
+    from .mpc.qp import HorizonData, QPTemplate
+    from .mpc.families import paper_families
+    from .mpc.fom import family_solver
 
     sx = model.functions()["pscg_linearize"].map("ref", "serial", settings.N, [2, 3], [])
     data = HorizonData(slider, settings)  # only its buffer layout is used
@@ -176,7 +176,7 @@ def _bench_miqp(slider, settings, states, n_ticks: int, scenario, progress) -> l
     tick in order, as in closed loop), ``miqp-c-2t`` (the blocked MIQP as a C tick, 2
     threads, when the C controller builds; checked against miqp-bnb's optimum on every
     tick) and ``miqp-bonmin`` (Bonmin B-BB, n_ticks evenly sampled ticks)."""
-    from .control import miqp
+    from . import miqp
 
     c_run = _run_miqp_c(slider, settings, states, scenario, progress)  # first: see _run_miqp_c
     optima = []
@@ -191,8 +191,8 @@ def _bench_miqp(slider, settings, states, n_ticks: int, scenario, progress) -> l
 
 def _bench_miqp_bnb(slider, settings, states, scenario, progress, optima=None) -> list:
     """optima: a list to receive each tick's (cost, schedule label) of the bnb answer."""
-    from .control import miqp
-    from .control.families import schedule_label
+    from . import miqp
+    from .mpc.families import schedule_label
 
     ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings(solver="bnb"))
     progress(f"[{scenario}] timing miqp-bnb on {len(states)} ticks ...")
@@ -218,7 +218,7 @@ def _run_miqp_c(slider, settings, states, scenario, progress, repeats: int = 3):
     3.8 ms against 2.4 ms before them and 2 s later, and 2.3 ms right after them with
     OPENBLAS_NUM_THREADS=1 (most likely the Python process's BLAS threads, spinning a while
     after their last call, compete with the C tick's second thread on 2 cores)."""
-    from .control import ccontroller
+    from .embedded import ccontroller
     from .dynamics import native
 
     progress(f"[{scenario}] timing miqp-c-2t on {len(states)} ticks (builds the controller in "
@@ -239,7 +239,7 @@ def _miqp_c_row(c_run, optima, settings, scenario) -> dict:
     label) per tick): the share of ticks with the same schedule and the relative cost
     difference (J_C - J_bnb) / J_bnb (negative: the C answer is below the proven optimum,
     i.e. within the QP tolerances of a near-tie)."""
-    from .control import ccontroller
+    from .embedded import ccontroller
 
     rep, names, t = c_run
     fam = [names[f] if f >= 0 else None for f in rep["family"]]
@@ -257,7 +257,7 @@ def _miqp_c_row(c_run, optima, settings, scenario) -> dict:
 
 
 def _bench_miqp_bonmin(slider, settings, states, n_ticks: int, scenario, progress) -> list:
-    from .control import miqp
+    from . import miqp
 
     ctrl = miqp.MIQPController(slider=slider, settings=settings, miqp=miqp.MIQPSettings(solver="bonmin"))
     idx = np.linspace(0, len(states) - 1, n_ticks).astype(int)
@@ -324,7 +324,7 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
     that load changes hit all alike.  Every row also gives the first-input
     difference to the Python FOMController with the project's settings on the same ticks
     (du0_vs_fom_osqp_*, m/s; both controllers fresh, one pass)."""
-    from .control import ccontroller
+    from .embedded import ccontroller
     from .dynamics import native
 
     loose = _solver_settings("osqp-loose", settings)[1]

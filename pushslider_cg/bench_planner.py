@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from .dynamics.params import MPCSettings, SliderParams
-from .control.planner import PlannerSettings, plan_path
+from .planning.planner import PlannerSettings, plan_path
 
 
 def _goal_sets(rng, n_sets: int, poses: bool) -> list:
-    from .sweep import random_targets  # the sweep's goal sets
+    from .sweeps.design import random_targets  # the sweep's goal sets
 
     out = []
     for _ in range(n_sets):

@@ -50,12 +50,12 @@ def _controller_config(kind: str):
     """(settings, families, polish_margin) of a C controller this command builds: the
     project's ("controller": the paper's families) or the exact blocked MIQP ("blocked-miqp":
     every schedule of [1, 1, N-2], ``ccontroller.blocked_miqp_controller``'s settings)."""
-    from .control.families import blocked_families, paper_families
+    from .mpc.families import blocked_families, paper_families
     from .dynamics.params import MPCSettings
 
     settings = MPCSettings()
     if kind == "blocked-miqp":
-        from .control.ccontroller import BLOCKED_MIQP_EPS, BLOCKED_MIQP_POLISH_MARGIN
+        from .embedded.ccontroller import BLOCKED_MIQP_EPS, BLOCKED_MIQP_POLISH_MARGIN
 
         return (settings.with_(osqp_eps=BLOCKED_MIQP_EPS, osqp_polish=True), blocked_families(settings.N),
                 BLOCKED_MIQP_POLISH_MARGIN)
@@ -64,7 +64,7 @@ def _controller_config(kind: str):
 
 def build_controller(force: bool = False, kind: str = "controller") -> tuple[Path, str]:
     """(folder of the C controller of ``kind`` (``_controller_config``), what happened)."""
-    from .control import controller_codegen  # imports osqp's code generation: only when asked
+    from .embedded import controller_codegen  # imports osqp's code generation: only when asked
 
     settings, families, margin = _controller_config(kind)
     folder = controller_codegen.default_dir(settings, families, margin)

@@ -35,7 +35,7 @@ import time
 
 import numpy as np
 
-from .control.families import family_set, schedule_label
+from .mpc.families import family_set, schedule_label
 from .dynamics.params import MPCSettings, SliderParams
 
 EXAMPLES = """\
@@ -107,13 +107,13 @@ def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, l
                      check_against: str | None = None, progress=None) -> dict:
     from dataclasses import replace
 
-    from .control.families import paper_families
-    from .control.fom import FOMController
-    from .control.miqp import MIQPController
+    from .mpc.families import paper_families
+    from .mpc.fom import FOMController
+    from .miqp import MIQPController
     from .simulation.plant import Plant
     from .simulation.scenarios import paper_experiment
     from .simulation.simulate import run_closed_loop
-    from .control.solvers import make_solver
+    from .mpc.solvers import make_solver
 
     slider = slider or SliderParams()
     base = _mpc_settings(name, loop_N)
@@ -318,8 +318,8 @@ class _StageCost:
 def closed_loop(name: str, *, miqp_settings, loop_N: int | None = None, duration: float | None = None,
                 slider: SliderParams | None = None, progress=None) -> dict:
     """FOM and the MIQP, each in closed loop on the same scenario: the difference."""
-    from .control.fom import FOMController
-    from .control.miqp import MIQPController
+    from .mpc.fom import FOMController
+    from .miqp import MIQPController
     from .simulation.plant import Plant
     from .simulation.scenarios import paper_experiment
     from .simulation.simulate import run_closed_loop, summarize
@@ -410,7 +410,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
-    from .control import miqp
+    from . import miqp
     from .user_input import check_output_file
 
     if args.json is not None:  # before the long work: an unwritable path is a mistake, exit 2

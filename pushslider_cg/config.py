@@ -102,7 +102,7 @@ class RunConfig:
         sc, plant, model, mpc = self.make_scenario(), self.plant_params(), self.model_params(), self.mpc_settings()
         self.plant_substeps(), self.disturbance_settings()
         if self.mode == "miqp" or self.miqp:
-            from .control.miqp import MIQPSettings  # imported only when asked for
+            from .miqp import MIQPSettings  # imported only when asked for
 
             MIQPSettings.from_dict(self.miqp)
         _check_consistent(sc, plant, model, mpc)
@@ -118,7 +118,7 @@ class RunConfig:
                "plant": plant, "model": self.model_params().to_dict(), "mpc": self.mpc_settings().to_dict(),
                "disturbance": self.disturbance_settings().to_dict()}
         if self.mode == "miqp" or self.miqp:
-            from .control.miqp import MIQPSettings  # imported only when asked for
+            from .miqp import MIQPSettings  # imported only when asked for
 
             out["miqp"] = MIQPSettings.from_dict(self.miqp).to_dict()
         return out
@@ -135,7 +135,7 @@ def section_keys(scenario_name: str = "line", with_miqp: bool = False) -> dict:
             "mpc": tuple(f.name for f in fields(MPCSettings)),
             "disturbance": tuple(f.name for f in fields(DisturbanceSettings))}
     if with_miqp:
-        from .control.miqp import MIQPSettings  # imported only when asked for
+        from .miqp import MIQPSettings  # imported only when asked for
 
         keys["miqp"] = tuple(f.name for f in fields(MIQPSettings))
     return keys
@@ -216,7 +216,7 @@ def _check_consistent(sc, plant: SliderParams, model: SliderParams, mpc: MPCSett
     if getattr(sc, "check_with", None) is not None:  # e.g. track: the speed, obstacles on the start
         sc.check_with(plant, model, mpc)
     elif getattr(sc, "obstacles", ()):  # targets, poses: the start clear of the obstacles (obstacles.py)
-        from .control.obstacles import check_start
+        from .planning.obstacles import check_start
 
         check_start(sc.initial_state(), sc.obstacles, 0.0, plant.a, plant.b)
     if sc.x0 is not None and abs(sc.x0[3]) > 0.5 * plant.b:

@@ -16,7 +16,7 @@ from pathlib import Path
 from . import config as config_mod
 from . import user_input
 from .dynamics.params import SOLVERS
-from .progress import ProgressBar
+from .report.progress import ProgressBar
 from .simulation.scenarios import SCENARIOS
 
 LONG_RUN_TICKS = 20_000  # warn before a run of more ticks than this
@@ -89,10 +89,10 @@ def slow_tick_warning(summary: dict) -> str | None:
 def make_controller(cfg: config_mod.RunConfig):
     slider, settings = cfg.model_params(), cfg.mpc_settings()
     if cfg.mode == "fom":
-        from .control.fom import FOMController
+        from .mpc.fom import FOMController
 
         return FOMController(slider, settings)
-    from .control import miqp  # imported only when asked for
+    from . import miqp  # imported only when asked for
 
     ms = miqp.MIQPSettings.from_dict(cfg.miqp)
     if ms.solver == "bonmin":
@@ -299,7 +299,7 @@ def _run(cfg, args, out: Path) -> int:
 
 
 def _plots(log, summary, scenario, slider, out) -> list[str]:
-    from .plots import make_plots
+    from .report.plots import make_plots
 
     return [p.name for p in make_plots(log, summary, scenario, slider, out)]
 

@@ -33,24 +33,23 @@ reference without losing contact; targets and poses, every goal is reached (the 
 failed_goal says which was not, and what happened).
 """
 from __future__ import annotations
-
 import argparse
-import csv
-import itertools
 import json
 import math
-import os
 import sys
 import time
 from pathlib import Path
-
-import numpy as np
-
 from . import config as config_mod
 from . import user_input
-from . import sweep_engines
-from .progress import ProgressBar
+from .sweeps import engines as sweep_engines
+from .report.progress import ProgressBar
 from .simulation.scenarios import SCENARIOS
+from .report.sweep_plots import plot
+from .sweeps.aggregate import _mm, aggregate, failure_story, format_aggregate
+from .sweeps.design import (DEFAULT_PERTURB_MAX, GOAL_SCENARIOS, design_of, make_conditions,
+                            run_config)
+from .sweeps.rows import RowWriter, condition_row, error_row, read_rows, resume_state, sort_rows
+
 
 EXAMPLES = """\
 examples:
@@ -61,11 +60,6 @@ examples:
   python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tcp://HOST:8786 --out runs/big
   python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tcp://HOST:8786 --out runs/big --resume
 """
-
-DEFAULT_PERTURB_MAX = (0.0, 0.02, 30.0, 0.01)
-NOMINAL_VECTOR_NAMES = ("x", "y", "theta_deg", "p_y")
-MISMATCH_KEYS = (("mu_p", "mu_p_mismatch"), ("mu_g", "mu_g_mismatch"), ("c", "c_mismatch"))
-GOAL_SCENARIOS = ("targets", "poses")  # goal lists drawn per run
 
 
 # ----------------------------------------------------------------------------
@@ -156,133 +150,13 @@ def _check_options(a) -> None:
         raise ValueError(f"--pushes-rate-hz must be >= 0, got {a.pushes_rate_hz}")
 
 
-# ----------------------------------------------------------------------------
-# conditions of each run
-# ----------------------------------------------------------------------------
-def random_targets(rng: np.random.Generator, n: int, start=(0.0, 0.0), heading: float = 0.0) -> list:
-    """n targets in reach (see the module docstring), rounded to 0.1 mm."""
-    pos, head, out = np.array(start, float), heading, []
-    for k in range(n):
-        d, turn = (rng.uniform(0.15, 0.30), rng.uniform(-30, 30)) if k == 0 else \
-            (rng.uniform(0.08, 0.22), rng.uniform(-150, 150))
-        head += math.radians(turn)
-        pos = pos + d * np.array([math.cos(head), math.sin(head)])
-        out.append([round(float(pos[0]), 4), round(float(pos[1]), 4)])
-    return out
-
-
-def _factors(a) -> dict:
-    """Name -> half-range of every varied scalar factor."""
-    f = {}
-    for name, vec in (("perturb", a.perturb_max), ("x0", a.x0_max)):
-        for comp, v in zip(NOMINAL_VECTOR_NAMES, vec):
-            f[f"{name}_{comp}"] = v
-    for _, opt in MISMATCH_KEYS:
-        f[opt] = getattr(a, opt)
-    return {k: v for k, v in f.items() if v > 0}
-
-
-def make_conditions(a) -> list[dict]:
-    """The conditions of every run, from the options and the seed alone."""
-    factors = _factors(a)
-    if a.design == "grid":
-        names = list(factors)
-        grid = list(itertools.product(*[np.linspace(-factors[k], factors[k], a.levels) for k in names]))
-        points = [dict(zip(names, map(float, g))) for g in grid for _ in range(a.repeats)]
-    else:
-        points = [None] * a.runs
-    children = np.random.SeedSequence(a.seed).spawn(len(points))
-    conds = []
-    for i, (pt, child) in enumerate(zip(points, children)):
-        rng = np.random.default_rng(child)
-        if pt is None:  # random design: each factor uniform in [-max, max]
-            pt = {k: float(rng.uniform(-v, v)) for k, v in factors.items()}
-        c = {"run": i, "seed": int(child.generate_state(1)[0] & 0x7FFFFFFF)}
-        for name in ("perturb", "x0"):
-            c[name] = [round(pt.get(f"{name}_{comp}", 0.0), 9) for comp in NOMINAL_VECTOR_NAMES]
-        for _, opt in MISMATCH_KEYS:
-            c[opt] = round(pt.get(opt, 0.0), 9)
-        if a.scenario in GOAL_SCENARIOS:
-            c["perturb_at_s"] = round(float(rng.uniform(*a.perturb_window)), 4)
-            c["targets"] = None if a.fixed_targets else random_targets(rng, a.n_targets)
-            if a.scenario == "poses" and c["targets"] is not None:  # each with a random heading
-                c["targets"] = [[x, y, round(float(rng.uniform(-180.0, 180.0)), 1)] for x, y in c["targets"]]
-        elif a.scenario == "track":  # the perturbation at a random time of the reference (track.py)
-            c["perturb_at_s"] = round(float(rng.uniform(*a.perturb_window)), 4)
-        conds.append(c)
-    return conds
-
-
-def run_config(base: dict, scenario: str, cond: dict, a_disturbance: dict) -> config_mod.RunConfig:
-    """The validated RunConfig of one run: the base sections with the run's conditions."""
-    sec = {k: dict(v) for k, v in base.items()}
-    if scenario in GOAL_SCENARIOS:
-        if cond.get("targets") is not None:
-            sec["scenario"][scenario] = cond["targets"]  # the goal list: "targets" or "poses"
-        if any(cond["perturb"]):
-            sec["scenario"]["perturbation"] = cond["perturb"]
-            sec["scenario"]["perturb_at_s"] = cond["perturb_at_s"]
-    elif scenario == "track":
-        if any(cond["perturb"]):
-            sec["scenario"]["perturbation"] = cond["perturb"]
-            sec["scenario"]["perturb_at_s"] = cond["perturb_at_s"]
-    else:
-        sec["scenario"]["perturbation"] = cond["perturb"]
-    if any(cond["x0"]):
-        base_x0 = sec["scenario"].get("x0", (0.0, 0.0, 0.0, 0.0))
-        sec["scenario"]["x0"] = [float(b) + d for b, d in zip(base_x0, cond["x0"])]
-    base_plant = config_mod.RunConfig(plant=dict(base["plant"])).plant_params()
-    for key, opt in MISMATCH_KEYS:
-        if cond[opt]:
-            sec["plant"][key] = getattr(base_plant, key) * (1.0 + cond[opt])
-    dist = dict(sec["disturbance"])
-    dist.update(a_disturbance)
-    if dist:
-        dist["seed"] = cond["seed"]
-    sec["disturbance"] = dist
-    cfg = config_mod.RunConfig(scenario_name=scenario, mode="fom", **sec)
-    return cfg.validate()
-
-
-# ----------------------------------------------------------------------------
-# one run (in a worker process)
-# ----------------------------------------------------------------------------
-ROW_FIELDS = (
-    "run", "seed", "perturb_x", "perturb_y", "perturb_theta_deg", "perturb_p_y", "perturb_at_s",
-    "x0_x", "x0_y", "x0_theta_deg", "x0_p_y", "mu_p_mismatch", "mu_g_mismatch", "c_mismatch", "plant_mu_p",
-    "targets", "success", "stop_code", "stop_reason", "contact_lost", "time_s", "settle_time_s",
-    "final_error_x_mm", "final_error_y_mm", "final_error_theta_deg", "targets_reached", "n_targets",
-    "completion_time_s", "final_distance_mm", "max_abs_p_y_mm", "fallbacks", "family_failures",
-    "pushes_applied", "reference", "goal_errors_mm", "replans", "failed_goal", "tick_ms_median", "tick_ms_max",
-    "plan_ms", "replan_ms_max", "tick_nominal_ms_max", "ticks_over_period", "wall_s", "error",
-    "track_rms_mm", "track_max_mm", "track_heading_max_deg", "track_lag_ms", "min_clearance_mm")
-TIMING_FIELDS = ("tick_ms_median", "tick_ms_max", "plan_ms", "replan_ms_max", "tick_nominal_ms_max",
-                 "ticks_over_period", "wall_s")  # the only columns that vary between reruns
-
-
-def condition_row(cond: dict) -> dict:
-    """The columns of a row that the run's conditions alone fix."""
-    row = {f"perturb_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["perturb"])}
-    row.update({f"x0_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["x0"])})
-    row.update(run=cond["run"], seed=cond["seed"], perturb_at_s=cond.get("perturb_at_s"),
-               **{opt: cond[opt] for _, opt in MISMATCH_KEYS})
-    return row
-
-
-def error_row(task, message: str) -> dict:
-    """The row of a run that gave no result: it raised, or the workers running it kept dying."""
-    row = condition_row(task[2])
-    row.update(success=False, stop_code="error", stop_reason=message, error=message)
-    return row
-
-
 def run_one(task) -> dict:
     """Run one closed loop and return its CSV row; never raises (an error is a row)."""
     base, scenario, cond, dist = task
     row = condition_row(cond)
     t0 = time.perf_counter()
     try:
-        from .control.fom import FOMController
+        from .mpc.fom import FOMController
         from .simulation.plant import Plant
         from .simulation.simulate import run_closed_loop, summarize
 
@@ -329,28 +203,6 @@ def run_one(task) -> dict:
     return row
 
 
-def _mm(v):
-    return None if v is None or not math.isfinite(v) else v * 1e3
-
-
-def failure_story(s: dict) -> str:
-    """Which goal a failed targets / poses run missed, and what happened ("" on success)."""
-    if s["success"]:
-        return ""
-    missed = next((i for i, g in enumerate(s["goals"]) if not g["reached"]), None)
-    if missed is None:
-        return f"all goals reached, but {s['stop_reason']}"
-    fe = s.get("final_error") or {}
-    what = f"goal {missed + 1} {s['goals'][missed]['goal']} not reached ({s['stop_reason']}"
-    if fe.get("position_m") is not None:
-        what += f"; ended {fe['position_m'] * 1e3:.1f} mm from goal {fe['goal']}"
-        if fe.get("angle_deg") is not None:
-            what += f", {fe['angle_deg']:.1f} deg"
-    if s.get("replans"):
-        what += f"; {s['replans']} replans"
-    return what + ")"
-
-
 # ----------------------------------------------------------------------------
 # running many
 # ----------------------------------------------------------------------------
@@ -381,339 +233,6 @@ def run_all(tasks, engine, sink, progress: Progress | None = None) -> int:
         n += 1
         progress and progress.update(row)
     return n
-
-
-class RowWriter:
-    """runs.csv written as runs finish, one flushed line per row: a killed sweep keeps every
-    finished run.  ``append`` continues an existing file (--resume)."""
-
-    def __init__(self, path: Path, append: bool = False):
-        fresh = not append or not path.exists() or path.stat().st_size == 0
-        self.file = path.open("w" if fresh else "a", newline="")
-        self.writer = csv.DictWriter(self.file, fieldnames=ROW_FIELDS)
-        if fresh:
-            self.writer.writeheader()
-            self.file.flush()
-
-    def write(self, row: dict) -> None:
-        self.writer.writerow({k: _cell(row.get(k)) for k in ROW_FIELDS})
-        self.file.flush()
-
-    def close(self) -> None:
-        self.file.close()
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-        return False
-
-
-def write_rows(path: Path, rows) -> None:
-    with RowWriter(path) as w:
-        for r in rows:
-            w.write(r)
-
-
-def _cell(v):
-    if v is None:
-        return ""
-    if isinstance(v, float):
-        return f"{v:.6g}"
-    if isinstance(v, list):
-        return json.dumps(v)
-    if isinstance(v, str):  # one row, one line: a resumed runs.csv is cut at its last complete line
-        return v.replace("\r", " ").replace("\n", " ")
-    return v
-
-
-def _value(text: str):
-    """A runs.csv cell back as the value it was written from (floats at 6 significant digits)."""
-    if text == "":
-        return None
-    if text in ("True", "False"):
-        return text == "True"
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return text
-
-
-def read_rows(path: Path) -> list[dict]:
-    """The rows of runs.csv, typed, for the aggregate and the figure."""
-    with path.open(newline="") as f:
-        return [{k: _value(v) for k, v in r.items()} for r in csv.DictReader(f)]
-
-
-def drop_partial_line(path: Path) -> None:
-    """Cut runs.csv after its last complete line (a sweep killed while writing a row)."""
-    with path.open("r+b") as f:
-        end = f.seek(0, 2)
-        pos = end
-        while pos > 0:
-            start = max(0, pos - 65536)
-            f.seek(start)
-            chunk = f.read(pos - start)
-            i = chunk.rfind(b"\n")
-            if i >= 0:
-                pos = start + i + 1
-                break
-            pos = start
-        if pos < end:
-            f.truncate(pos)
-
-
-def finished_runs(path: Path, n_runs: int) -> tuple[set, int]:
-    """Run ids already in runs.csv and how many of them failed (--resume); ValueError when the
-    file is not rows of this sweep."""
-    if not path.exists():
-        return set(), 0
-    drop_partial_line(path)
-    done, failed = set(), 0
-    with path.open(newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader, None)
-        if header is None:
-            return done, failed
-        if header != list(ROW_FIELDS):
-            raise ValueError(f"--resume: {path} has other columns than this version writes; "
-                             f"start the sweep in a new --out folder")
-        ok_col = ROW_FIELDS.index("success")
-        for rec in reader:
-            if len(rec) != len(ROW_FIELDS) or not rec[0].isdigit() or int(rec[0]) >= n_runs:
-                raise ValueError(f"--resume: line {reader.line_num} of {path} is not a row of this sweep "
-                                 f"({n_runs} runs): {','.join(rec)[:60]!r}")
-            if int(rec[0]) not in done:
-                done.add(int(rec[0]))
-                failed += rec[ok_col] != "True"
-    return done, failed
-
-
-def sort_rows(path: Path) -> None:
-    """Rewrite runs.csv in run order (rows arrive in finish order), one row per run id; it
-    holds only each row's offset, not the rows."""
-    index: dict[int, tuple[int, int]] = {}
-    rows = 0
-    with path.open("rb") as f:
-        header = f.readline()
-        while True:
-            offset, line = f.tell(), f.readline()
-            if not line:
-                break
-            rows += 1
-            index.setdefault(int(line.split(b",", 1)[0]), (offset, len(line)))
-        order = sorted(index)
-        if rows == len(index) and order == list(index):
-            return
-        tmp = path.with_name(path.name + ".tmp")
-        with tmp.open("wb") as g:
-            g.write(header)
-            for run in order:
-                offset, size = index[run]
-                f.seek(offset)
-                g.write(f.read(size))
-    os.replace(tmp, path)
-
-
-# ----------------------------------------------------------------------------
-# aggregate
-# ----------------------------------------------------------------------------
-def _pct(values) -> dict:
-    v = np.array([x for x in values if x is not None and math.isfinite(x)], float)
-    if v.size == 0:
-        return {"n": 0, "p50": None, "p90": None, "max": None}
-    return {"n": int(v.size), "p50": float(np.percentile(v, 50)), "p90": float(np.percentile(v, 90)),
-            "max": float(v.max())}
-
-
-def wilson(k: int, n: int, z: float = 1.96) -> list:
-    """95 % Wilson score interval of a success rate k / n."""
-    if n == 0:
-        return [None, None]
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    w = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return [max(0.0, c - w), min(1.0, c + w)]
-
-
-def _bins(rows, key: str, half: float, n_bins: int = 6) -> list:
-    if half <= 0:
-        return []
-    edges = np.linspace(-half, half, n_bins + 1)
-    out = []
-    for lo, hi in zip(edges[:-1], edges[1:]):
-        sel = [r for r in rows if lo <= r[key] < hi or (hi == edges[-1] and r[key] == hi)]
-        k = sum(bool(r["success"]) for r in sel)
-        out.append({"range": [float(lo), float(hi)], "runs": len(sel), "succeeded": k,
-                    "success_rate": k / len(sel) if sel else None, "ci95": wilson(k, len(sel))})
-    return out
-
-
-FAILURE_FIELDS = ("run", "perturb_y", "perturb_theta_deg", "perturb_p_y", "perturb_at_s", "mu_p_mismatch",
-                  "stop_code", "stop_reason", "settle_time_s", "final_error_y_mm", "final_error_theta_deg",
-                  "targets_reached", "final_distance_mm", "max_abs_p_y_mm", "fallbacks", "targets", "goal_errors_mm",
-                  "replans", "failed_goal", "error")
-
-
-def aggregate(rows: list[dict], scenario: str, options: dict) -> dict:
-    n = len(rows)
-    ok = [r for r in rows if r["success"]]
-    agg = {
-        "scenario": scenario, "runs": n, "options": options,
-        "success": {"count": len(ok), "rate": len(ok) / n if n else None, "ci95": wilson(len(ok), n)},
-        "contact_losses": sum(bool(r.get("contact_lost")) for r in rows),
-        "runs_with_fallbacks": sum(bool(r.get("fallbacks")) for r in rows),
-        "fallback_ticks": sum(int(r.get("fallbacks") or 0) for r in rows),
-        "family_failures": sum(int(r.get("family_failures") or 0) for r in rows),
-        "errors": sum(bool(r.get("error")) for r in rows),
-        "stop_codes": dict(sorted(_count(r["stop_code"] for r in rows).items())),
-    }
-    if scenario == "line":
-        agg["settle_time_s"] = {"successful": _pct(r["settle_time_s"] for r in ok),
-                                "all_settled": _pct(r.get("settle_time_s") for r in rows)}
-        agg["final_error"] = {
-            "abs_y_mm": {"successful": _pct(abs(r["final_error_y_mm"]) for r in ok),
-                         "all": _pct(_abs(r.get("final_error_y_mm")) for r in rows)},
-            "abs_theta_deg": {"successful": _pct(abs(r["final_error_theta_deg"]) for r in ok),
-                              "all": _pct(_abs(r.get("final_error_theta_deg")) for r in rows)},
-        }
-    elif scenario == "track":
-        agg["track"] = {"rms_mm": _pct(r.get("track_rms_mm") for r in rows),
-                        "max_mm": _pct(r.get("track_max_mm") for r in rows),
-                        "heading_max_deg": _pct(r.get("track_heading_max_deg") for r in rows),
-                        "lag_ms": _pct(_abs(r.get("track_lag_ms")) for r in rows),
-                        "min_clearance_mm": _pct(r.get("min_clearance_mm") for r in rows),
-                        "plan_ms": _pct(r.get("plan_ms") for r in rows)}
-        agg["final_distance_mm"] = {"all": _pct(r.get("track_max_mm") for r in rows)}
-    else:
-        agg["completion_time_s"] = {"successful": _pct(r["completion_time_s"] for r in ok)}
-        agg["final_distance_mm"] = {"successful": _pct(r["final_distance_mm"] for r in ok),
-                                    "all": _pct(r.get("final_distance_mm") for r in rows)}
-        agg["targets_reached"] = dict(sorted(_count(r.get("targets_reached") for r in rows).items(),
-                                             key=lambda kv: (kv[0] is None, kv[0] or 0)))
-        planned = [r for r in rows if r.get("reference") == "path"]
-        if planned:
-            agg["planning"] = {
-                "replans": sum(int(r.get("replans") or 0) for r in planned),
-                "runs_with_replans": sum(bool(r.get("replans")) for r in planned),
-                "plan_ms": _pct(r.get("plan_ms") for r in planned),
-                "replan_ms_max": _pct(r.get("replan_ms_max") for r in planned),
-                "tick_with_nominal_ms_max": _pct(r.get("tick_nominal_ms_max") for r in planned),
-                "ticks_over_period": sum(int(r.get("ticks_over_period") or 0) for r in planned)}
-    if any(r.get("min_clearance_mm") is not None for r in rows):  # obstacles: the smallest clearance of each run
-        clear = [r["min_clearance_mm"] for r in rows if r.get("min_clearance_mm") is not None]
-        agg["min_clearance_mm"] = {**_pct(clear), "min": min(clear)}
-        agg["collisions"] = sum(c <= 0 for c in clear)
-    agg["by_mu_p_mismatch"] = _bins(rows, "mu_p_mismatch", options.get("mu_p_mismatch", 0.0))
-    agg["failures"] = [{k: r.get(k) for k in FAILURE_FIELDS if r.get(k) not in (None, "")}
-                       for r in rows if not r["success"]][:40]
-    return agg
-
-
-def _abs(v):
-    return None if v is None else abs(v)
-
-
-def _count(values) -> dict:
-    out: dict = {}
-    for v in values:
-        out[v] = out.get(v, 0) + 1
-    return out
-
-
-# ----------------------------------------------------------------------------
-# figure
-# ----------------------------------------------------------------------------
-def plot(rows: list[dict], agg: dict, path: Path) -> Path:
-    from matplotlib.backends.backend_agg import FigureCanvasAgg
-    from matplotlib.figure import Figure
-
-    scenario = agg["scenario"]
-    fig = Figure(figsize=(11, 8), layout="constrained")
-    FigureCanvasAgg(fig)
-    (a1, a2), (a3, a4) = fig.subplots(2, 2)
-    rate = agg["success"]["rate"]
-    fig.suptitle(f"FOM robustness sweep, scenario '{scenario}': {agg['success']['count']} / {agg['runs']} runs "
-                 f"succeeded ({100 * rate:.1f} %)", fontsize=12)
-    ok = np.array([bool(r["success"]) for r in rows])
-    mis = np.array([100 * r["mu_p_mismatch"] for r in rows])
-
-    bins = agg["by_mu_p_mismatch"]
-    if bins:
-        centres = [50 * (b["range"][0] + b["range"][1]) for b in bins]
-        width = 100 * (bins[0]["range"][1] - bins[0]["range"][0]) * 0.85
-        rates = [100 * (b["success_rate"] or 0) for b in bins]
-        lo = [100 * (b["success_rate"] - b["ci95"][0]) if b["runs"] else 0 for b in bins]
-        hi = [100 * (b["ci95"][1] - b["success_rate"]) if b["runs"] else 0 for b in bins]
-        a1.bar(centres, rates, width=width, color="tab:green", alpha=0.7, yerr=[lo, hi], capsize=3,
-               label="success rate (95 % Wilson interval)")
-        for c, b, r in zip(centres, bins, rates):
-            a1.text(c, 2, f"n={b['runs']}", ha="center", va="bottom", fontsize=8)
-        a1.set_xlabel("plant mu_p mismatch [%] (controller's model: configured mu_p)")
-    else:
-        a1.bar([0], [100 * rate], color="tab:green", alpha=0.7)
-        a1.set_xlabel("(mu_p not varied)")
-    a1.set_ylim(0, 105)
-    a1.set_ylabel("success [%]")
-    a1.set_title("Success against mu_p mismatch", fontsize=10)
-
-    tkey, tlabel = (("settle_time_s", "settle time after the perturbation [s]") if scenario == "line"
-                    else ("completion_time_s", "time to reach all targets [s]"))
-    t = np.array([r.get(tkey) if r.get(tkey) is not None else np.nan for r in rows], float)
-    a2.scatter(mis[ok], t[ok], s=12, color="tab:blue", label="succeeded")
-    if (~ok).any():
-        top = 1.08 * np.nanmax(t) if np.isfinite(t).any() else 1.0
-        a2.scatter(mis[~ok], np.where(np.isfinite(t[~ok]), t[~ok], top), marker="x", color="tab:red",
-                   label="failed (at the top when never settled / finished)")
-    a2.set_xlabel("plant mu_p mismatch [%]")
-    a2.set_ylabel(tlabel)
-    a2.legend(fontsize=8)
-    a2.set_title(tlabel.split(" [")[0].capitalize(), fontsize=10)
-
-    py = np.array([r["perturb_y"] * 1e3 for r in rows])
-    pth = np.array([r["perturb_theta_deg"] for r in rows])
-    ppy = np.array([r["perturb_p_y"] * 1e3 for r in rows])
-    lim = max(float(np.abs(ppy).max()), 1e-3)
-    style = dict(c=None, cmap="coolwarm", vmin=-lim, vmax=lim)
-    sc = a3.scatter(py[ok], pth[ok], **{**style, "c": ppy[ok]}, s=14, marker="o", label="succeeded")
-    if (~ok).any():
-        a3.scatter(py[~ok], pth[~ok], **{**style, "c": ppy[~ok]}, s=70, marker="X", edgecolors="k",
-                   linewidths=0.8, label="failed")
-    fig.colorbar(sc, ax=a3, label="perturbation p_y [mm]")
-    a3.set_xlabel("perturbation y [mm]")
-    a3.set_ylabel("perturbation theta [deg]")
-    a3.legend(fontsize=8)
-    a3.set_title("Perturbations (each run)", fontsize=10)
-
-    if scenario == "line":
-        e = np.array([abs(r["final_error_y_mm"]) if r.get("final_error_y_mm") is not None else np.nan
-                      for r in rows])
-        elabel, limit, limit_label = "|final y error| [mm]", 1.0, "success needs < 1 mm (and |theta| < 1 deg)"
-    else:
-        e = np.array([r["final_distance_mm"] if r.get("final_distance_mm") is not None else np.nan for r in rows])
-        elabel = "final distance to the current target [mm]"
-        limit = 1e3 * agg["options"]["base_config"]["scenario"]["tolerance"]
-        limit_label = f"target tolerance {limit:g} mm"
-    fin = np.isfinite(e)
-    order = np.argsort(np.where(fin, e, np.inf))
-    ev = np.maximum(e[order], 1e-3)
-    frac = np.arange(1, len(rows) + 1) / len(rows)
-    a4.step(ev[fin[order]], frac[fin[order]], where="post", color="tab:blue", label="all runs")
-    bad = ~ok[order] & fin[order]
-    if bad.any():
-        a4.scatter(ev[bad], frac[bad], marker="x", color="tab:red", zorder=3, label=f"failed ({(~ok).sum()})")
-    a4.axvline(limit, color="0.4", ls="--", lw=1, label=limit_label)
-    a4.set_xscale("log")
-    a4.set_xlabel(elabel + " (log)")
-    a4.set_ylabel("fraction of all runs")
-    a4.legend(fontsize=8)
-    a4.set_title("Final error, cumulative", fontsize=10)
-    fig.savefig(path, dpi=110)
-    return path
 
 
 # ----------------------------------------------------------------------------
@@ -823,78 +342,6 @@ def execute(engine, tasks: list, csv_path: Path, append: bool, progress: Progres
     if engine.resubmitted:
         print(f"  {engine.resubmitted} runs resubmitted after a worker process died", file=sys.stderr)
     return 0
-
-
-DESIGN_EXCLUDED = ("workers", "engine")  # how a sweep runs, not which runs it has
-
-
-def design_of(scenario: str, options: dict) -> dict:
-    """What fixes the rows of a sweep (design.json; --resume checks it), as JSON values."""
-    design = {"scenario": scenario, **{k: v for k, v in options.items() if k not in DESIGN_EXCLUDED}}
-    return json.loads(json.dumps(design))
-
-
-def design_differences(old: dict, new: dict, prefix: str = "") -> list[str]:
-    """'key new (the sweep has old)' for every setting that differs, nested keys as a.b."""
-    out = []
-    for k in sorted(set(old) | set(new), key=str):
-        o, n = old.get(k, "(none)"), new.get(k, "(none)")
-        if isinstance(o, dict) and isinstance(n, dict):
-            out += design_differences(o, n, f"{prefix}{k}.")
-        elif o != n:
-            out.append(f"{prefix}{k} {json.dumps(n)} (the sweep has {json.dumps(o)})")
-    return out
-
-
-def resume_state(out: Path, design: dict, n_runs: int) -> tuple[set, int]:
-    """The runs already done in ``out`` and how many failed; ValueError when ``out`` holds no
-    sweep or another design."""
-    path = out / "design.json"
-    if not path.exists():
-        raise ValueError(f"--resume: {out} holds no sweep to continue (no design.json)")
-    try:
-        stored = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise ValueError(f"--resume: {path} is not JSON ({e})") from None
-    diffs = design_differences(stored, design)
-    if diffs:
-        more = f"; and {len(diffs) - 2} more" if len(diffs) > 2 else ""
-        raise ValueError(f"--resume: the options differ from the sweep in {out}: {'; '.join(diffs[:2])}{more}")
-    return finished_runs(out / "runs.csv", n_runs)
-
-
-def format_aggregate(agg: dict) -> str:
-    s = agg["success"]
-    lo, hi = s["ci95"]
-    lines = [f"  runs           {agg['runs']}",
-             f"  success        {s['count']} / {agg['runs']} = {100 * s['rate']:.1f} % "
-             f"(95 % interval {100 * lo:.1f}-{100 * hi:.1f} %)"]
-
-    def p(d, unit):
-        return "none" if not d["n"] else f"p50 {d['p50']:.3g}, p90 {d['p90']:.3g}, max {d['max']:.3g} {unit} (n = {d['n']})"
-
-    if agg["scenario"] == "line":
-        lines += [f"  settle time    {p(agg['settle_time_s']['successful'], 's')}",
-                  f"  final |y|      {p(agg['final_error']['abs_y_mm']['all'], 'mm')}",
-                  f"  final |theta|  {p(agg['final_error']['abs_theta_deg']['all'], 'deg')}"]
-    elif agg["scenario"] == "track":
-        tr = agg["track"]
-        lines += [f"  RMS error      {p(tr['rms_mm'], 'mm')} (vs the reference, after 2 s)",
-                  f"  max error      {p(tr['max_mm'], 'mm')}",
-                  f"  heading max    {p(tr['heading_max_deg'], 'deg')}",
-                  f"  |time lag|     {p(tr['lag_ms'], 'ms')}"]
-    else:
-        lines += [f"  completion     {p(agg['completion_time_s']['successful'], 's')}",
-                  f"  final dist.    {p(agg['final_distance_mm']['all'], 'mm')}",
-                  f"  targets hit    {agg['targets_reached']}"]
-    if "min_clearance_mm" in agg:
-        mc = agg["min_clearance_mm"]
-        lines.append(f"  min clearance  smallest {mc['min']:.3g} mm; {p(mc, 'mm')}; {agg['collisions']} runs hit one")
-    lines += [f"  contact losses {agg['contact_losses']}",
-              f"  fallbacks      {agg['fallback_ticks']} ticks in {agg['runs_with_fallbacks']} runs",
-              f"  stops          {agg['stop_codes']}",
-              f"  errors         {agg['errors']}"]
-    return "\n".join(lines)
 
 
 if __name__ == "__main__":

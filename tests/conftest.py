@@ -3,8 +3,8 @@ import pytest
 
 from pushslider_cg.dynamics import model
 from pushslider_cg.dynamics.params import SliderParams
-from pushslider_cg.control.solvers import QPResult
-from pushslider_cg.control.solvers.base import QPSolver
+from pushslider_cg.mpc.solvers import QPResult
+from pushslider_cg.mpc.solvers.base import QPSolver
 
 
 @pytest.fixture(scope="session")

@@ -19,7 +19,7 @@ REPO = Path(__file__).resolve().parent.parent
 
 def test_import_is_lazy_and_never_imports_matplotlib():
     code = ("import sys, pushslider_cg as ps\n"
-            "heavy = [m for m in ('pushslider_cg.control.fom', 'pushslider_cg.dynamics.native', 'casadi', 'matplotlib') if m in sys.modules]\n"
+            "heavy = [m for m in ('pushslider_cg.mpc.fom', 'pushslider_cg.dynamics.native', 'casadi', 'matplotlib') if m in sys.modules]\n"
             "assert not heavy, heavy\n"
             "ps.FOMController, ps.Plant, ps.run_closed_loop, ps.straight_nominal, ps.summarize\n"
             "assert 'matplotlib' not in sys.modules\n")
@@ -168,7 +168,7 @@ def test_model_doc_derives_and_lists_the_corrections():
 def test_the_example_says_how_to_build_the_c_controller_when_it_cannot(monkeypatch, capsys):
     import importlib.util
 
-    from pushslider_cg.control import ccontroller, controller_codegen
+    from pushslider_cg.embedded import ccontroller, controller_codegen
 
     spec = importlib.util.spec_from_file_location("api_example", REPO / "examples" / "api_example.py")
     example = importlib.util.module_from_spec(spec)

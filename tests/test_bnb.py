@@ -18,14 +18,14 @@ import numpy as np
 import pytest
 
 from conftest import line_nominal
-from pushslider_cg.control import bnb
-from pushslider_cg.control.families import k_step_families, paper_families
-from pushslider_cg.control.fom import FOMController
-from pushslider_cg.control.miqp import MIQPController, MIQPSettings
+from pushslider_cg.miqp import bnb
+from pushslider_cg.mpc.families import k_step_families, paper_families
+from pushslider_cg.mpc.fom import FOMController
+from pushslider_cg.miqp import MIQPController, MIQPSettings
 from pushslider_cg.dynamics.model import MODES, NMODES
 from pushslider_cg.dynamics.params import MPCSettings
-from pushslider_cg.control.qp import QPTemplate
-from pushslider_cg.control.solvers import make_solver
+from pushslider_cg.mpc.qp import QPTemplate
+from pushslider_cg.mpc.solvers import make_solver
 
 H = 0.03
 

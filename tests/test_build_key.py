@@ -10,10 +10,11 @@ import numpy as np
 import pytest
 
 from conftest import line_nominal
-from pushslider_cg.control import controller_codegen, qp
-from pushslider_cg.control.ccontroller import CFOMController
-from pushslider_cg.control.families import paper_families
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.embedded import controller_codegen
+from pushslider_cg.mpc import qp
+from pushslider_cg.embedded.ccontroller import CFOMController
+from pushslider_cg.mpc.families import paper_families
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings
 
 pytestmark = pytest.mark.skipif(shutil.which("gcc") is None, reason="gcc is needed to build the C controller")

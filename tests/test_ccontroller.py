@@ -23,10 +23,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from pushslider_cg.control import controller_codegen
+from pushslider_cg.embedded import controller_codegen
 from pushslider_cg.simulation import plant, scenarios, simulate
-from pushslider_cg.control.ccontroller import CFOMController, closed_loop_ticks, stats_ms, python_tick_times, write_ticks
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.bench_c import closed_loop_ticks, python_tick_times, stats_ms
+from pushslider_cg.embedded.ccontroller import CFOMController, write_ticks
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings, SliderParams
 from pushslider_cg.simulation.simulate import RunLog, Tick
 

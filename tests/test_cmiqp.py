@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 
 from pushslider_cg import bench
-from pushslider_cg.control import bnb, ccontroller, controller_codegen
-from pushslider_cg.control.families import blocked_families, paper_families, parse_label, schedule_label
-from pushslider_cg.control.fom import FOMController
-from pushslider_cg.control.miqp import MIQPController, MIQPSettings
+from pushslider_cg.embedded import ccontroller, controller_codegen
+from pushslider_cg.miqp import bnb
+from pushslider_cg.mpc.families import blocked_families, paper_families, parse_label, schedule_label
+from pushslider_cg.mpc.fom import FOMController
+from pushslider_cg.miqp import MIQPController, MIQPSettings
 from pushslider_cg.dynamics.params import MPCSettings
-from pushslider_cg.control.qp import parse_schedule
+from pushslider_cg.mpc.qp import parse_schedule
 
 N = 35
 # |J_C - J_bnb| / J_bnb allowed.  The C answer is OSQP at eps 1e-4, polished (the exact

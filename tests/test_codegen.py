@@ -86,7 +86,7 @@ def test_compiled_functions_match_sx(tmp_path):
 
 
 def test_runtime_does_not_import_the_generator():
-    code = ("import sys, numpy as np; import pushslider_cg.control.fom, pushslider_cg.simulation.plant as p;"
+    code = ("import sys, numpy as np; import pushslider_cg.mpc.fom, pushslider_cg.simulation.plant as p;"
             "p.xdot([0,0,0,0],[0.05,0]); print('pushslider_cg.dynamics.codegen' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO)
     assert out.returncode == 0, out.stderr

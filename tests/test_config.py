@@ -159,7 +159,7 @@ def test_python_api_rejects_bad_input_naming_the_field(make, needle):
 
 
 def test_controller_rejects_a_p_y_bound_beyond_the_face():
-    from pushslider_cg.control.fom import FOMController
+    from pushslider_cg.mpc.fom import FOMController
 
     with pytest.raises(ValueError, match=r"mpc.p_y_max \(0.03 m\) lies beyond the face"):
         FOMController(SliderParams(b=0.05), MPCSettings(p_y_max=0.03))

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from independent import curved_nominal, family_qp, solve_qp
-from pushslider_cg.control.families import family_set, paper_families
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.families import family_set, paper_families
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings
 
 
@@ -90,7 +90,7 @@ def test_c_tick_agrees_with_python_on_curved_nominals(cases):
 
     if shutil.which("gcc") is None:
         pytest.skip("gcc is needed to build the C controller")
-    from pushslider_cg.control.ccontroller import CFOMController
+    from pushslider_cg.embedded.ccontroller import CFOMController
 
     s, fams, ticks = cases[0]
     rng = np.random.default_rng(7)

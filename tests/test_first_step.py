@@ -9,11 +9,11 @@ import numpy as np
 from scipy.optimize import linprog
 
 from conftest import line_nominal
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings
-from pushslider_cg.control.qp import polygons_nonempty
-from pushslider_cg.control.solvers import make_solver
-from pushslider_cg.control.solvers.base import QPSolver
+from pushslider_cg.mpc.qp import polygons_nonempty
+from pushslider_cg.mpc.solvers import make_solver
+from pushslider_cg.mpc.solvers.base import QPSolver
 
 
 def chebyshev_margin(G, h):
@@ -132,7 +132,7 @@ def test_controller_reports_and_skips_infeasible_first_steps():
 
 
 def test_c_controller_gives_the_same_verdicts():
-    from pushslider_cg.control.ccontroller import CFOMController
+    from pushslider_cg.embedded.ccontroller import CFOMController
 
     ticks = near_bound_ticks(40, seed=11)
     py = FOMController()

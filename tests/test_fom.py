@@ -4,10 +4,10 @@ import pytest
 
 from conftest import FailingSolver, line_nominal
 from pushslider_cg.simulation import plant, scenarios, simulate
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.model import MODE_CONE_ROWS, MODES
 from pushslider_cg.dynamics.params import MPCSettings
-from pushslider_cg.control.solvers import QPResult
+from pushslider_cg.mpc.solvers import QPResult
 
 N, H = 35, 0.03
 
@@ -124,7 +124,7 @@ def test_osqp_and_clarabel_agree_on_u0(scenario):
 
 
 def test_one_failing_family_is_skipped_and_counted():
-    from pushslider_cg.control.solvers import make_solver
+    from pushslider_cg.mpc.solvers import make_solver
 
     made = []
 

@@ -11,13 +11,13 @@ import numpy as np
 import pytest
 
 from conftest import line_nominal
-from pushslider_cg.control import miqp as miqp_mod
-from pushslider_cg.control.families import (family_set, k_step_families, paper_families, parse_label, schedule_label,
+import pushslider_cg.miqp as miqp_mod
+from pushslider_cg.mpc.families import (family_set, k_step_families, paper_families, parse_label, schedule_label,
                                     two_phase_families)
-from pushslider_cg.control.fom import FOMController
-from pushslider_cg.control.miqp import MIQPController, MIQPSettings, bonmin_available
+from pushslider_cg.mpc.fom import FOMController
+from pushslider_cg.miqp import MIQPController, MIQPSettings, bonmin_available
 from pushslider_cg.dynamics.params import MPCSettings
-from pushslider_cg.control.solvers import make_solver
+from pushslider_cg.mpc.solvers import make_solver
 
 needs_bonmin = pytest.mark.skipif(
     not bonmin_available(), reason="CasADi's Bonmin plugin is not available (casadi.has_nlpsol('bonmin') is False)")
@@ -84,7 +84,7 @@ def test_settings_defaults_and_from_dict():
 
 
 def test_missing_bonmin_is_reported(monkeypatch):
-    monkeypatch.setattr(miqp_mod.ca, "has_nlpsol", lambda name: False)
+    monkeypatch.setattr(miqp_mod.bonmin.ca, "has_nlpsol", lambda name: False)
     with pytest.raises(RuntimeError, match="Bonmin"):
         miqp_mod.require_bonmin()
     with pytest.raises(RuntimeError, match="Bonmin"):

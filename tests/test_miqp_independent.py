@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from independent import curved_nominal, family_qp, solve_qp
-from pushslider_cg.control.miqp import MIQPController, MIQPSettings, bonmin_available
+from pushslider_cg.miqp import MIQPController, MIQPSettings, bonmin_available
 from pushslider_cg.dynamics.params import MPCSettings
 
 pytestmark = pytest.mark.skipif(not bonmin_available(), reason="CasADi's Bonmin plugin is not available")

@@ -14,11 +14,11 @@ import numpy as np
 import pytest
 
 from pushslider_cg import config as config_mod
-from pushslider_cg.control import references as refs
-from pushslider_cg.control.fom import FOMController
-from pushslider_cg.control.obstacles import clearance, plan_clear_route
+from pushslider_cg.planning import references as refs
+from pushslider_cg.mpc.fom import FOMController
+from pushslider_cg.planning.obstacles import clearance, plan_clear_route
 from pushslider_cg.dynamics.params import MPCSettings, SliderParams
-from pushslider_cg.control.planner import PlannerSettings, PlanningError, check_goals, plan_path
+from pushslider_cg.planning.planner import PlannerSettings, PlanningError, check_goals, plan_path
 from pushslider_cg.simulation.plant import Plant
 from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 

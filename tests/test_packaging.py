@@ -27,7 +27,7 @@ from pushslider_cg.dynamics import native
 
 REPO = Path(__file__).resolve().parent.parent
 GEN = REPO / "generated"
-CSRC = REPO / "pushslider_cg" / "control" / "csrc"
+CSRC = REPO / "pushslider_cg" / "embedded" / "csrc"
 DOC = REPO / "docs" / "embedding.md"
 TOP_FILES = ("pyproject.toml", "setup.py", "MANIFEST.in", "README.md", "LICENSE")
 BUILD_PRODUCTS = (".so", ".o", ".a", ".pyc", ".tmp", ".lock", ".sha256", ".stamp")
@@ -67,8 +67,8 @@ def wheel(tmp_path_factory):
     shutil.copytree(GEN, src / "generated")
     # decoys: build products lying in the package folders must not reach the wheel
     (src / "pushslider_cg" / "libstray.so").write_bytes(b"\x7fELF")
-    (src / "pushslider_cg" / "control" / "csrc" / "pscg_fom.o").write_bytes(b"\0")
-    (src / "pushslider_cg" / "control" / "csrc" / "pscg_fom_harness").write_bytes(b"\0")
+    (src / "pushslider_cg" / "embedded" / "csrc" / "pscg_fom.o").write_bytes(b"\0")
+    (src / "pushslider_cg" / "embedded" / "csrc" / "pscg_fom_harness").write_bytes(b"\0")
     (src / "pushslider_cg" / "__pycache__").mkdir()
     (src / "pushslider_cg" / "__pycache__" / "run.cpython-311.pyc").write_bytes(b"\0")
     # a stale build tree of an earlier build (setuptools reuses build/lib)
@@ -103,7 +103,7 @@ def test_wheel_carries_the_generated_sources_byte_for_byte(wheel):
 def test_wheel_carries_the_c_controller_sources_and_every_module(wheel):
     _, files = wheel
     csrc = sorted(p.name for p in CSRC.iterdir() if p.suffix in (".c", ".h"))
-    assert csrc and sorted(n.split("/")[-1] for n in files if n.startswith("pushslider_cg/control/csrc/")) == csrc
+    assert csrc and sorted(n.split("/")[-1] for n in files if n.startswith("pushslider_cg/embedded/csrc/")) == csrc
     modules = sorted(str(p.relative_to(REPO)) for p in (REPO / "pushslider_cg").rglob("*.py")
                      if "__pycache__" not in p.parts)
     assert [m for m in modules if m not in files] == []
@@ -140,7 +140,7 @@ def test_installed_package_reads_its_package_data_and_builds_in_the_user_cache(w
     elsewhere = tmp_path / "elsewhere"
     elsewhere.mkdir()
     code = (
-        "import json, pushslider_cg, pushslider_cg.dynamics.native as n, pushslider_cg.control.controller_codegen as cc\n"
+        "import json, pushslider_cg, pushslider_cg.dynamics.native as n, pushslider_cg.embedded.controller_codegen as cc\n"
         "m = n.load()\n"
         "F, g = m.fn['pscg_dynamics']([0.01, 0.02, 0.3, 0.01], [0.05, 0.01], [0.0344, 0.3, 0.09])\n"
         "print(json.dumps({'pkg': pushslider_cg.__file__, 'gen': str(n.generated_dir()), 'lib': str(m.library),"
@@ -240,7 +240,7 @@ def test_a_stale_stamp_or_a_changed_source_rebuilds(tmp_path, monkeypatch):
 
 
 def test_environment_variables_choose_the_folders(tmp_path, monkeypatch):
-    from pushslider_cg.control import controller_codegen
+    from pushslider_cg.embedded import controller_codegen
 
     for var in (native.ENV_BUILD, native.ENV_GENERATED, "XDG_CACHE_HOME"):
         monkeypatch.delenv(var, raising=False)
@@ -317,7 +317,7 @@ def test_documented_model_line_builds_a_program_outside_the_build_folder(tmp_pat
 def controller_folder():
     if shutil.which("gcc") is None:
         pytest.skip("gcc is needed")
-    from pushslider_cg.control import controller_codegen
+    from pushslider_cg.embedded import controller_codegen
 
     return controller_codegen.ensure()
 
@@ -329,7 +329,7 @@ def test_documented_controller_line_links_a_program_outside_the_build_folder(con
     (which must export the model's pscg_hybrid too): its first input agrees with the Python
     FOMController, its plant with the symbolic model, and the closed loop meets the line
     task's success rule."""
-    from pushslider_cg.control.fom import FOMController
+    from pushslider_cg.mpc.fom import FOMController
     from pushslider_cg.dynamics.params import MPCSettings, SliderParams
 
     shutil.copy(REPO / "examples" / "embed_c" / "ctrl_demo.c", tmp_path / "my_ctrl.c")

@@ -17,9 +17,9 @@ import itertools
 import numpy as np
 import pytest
 
-from pushslider_cg.control import bnb
-from pushslider_cg.control.families import paper_families
-from pushslider_cg.control.miqp import MIQPSettings
+from pushslider_cg.miqp import bnb
+from pushslider_cg.mpc.families import paper_families
+from pushslider_cg.miqp import MIQPSettings
 from pushslider_cg.dynamics.model import NMODES
 from pushslider_cg.dynamics.params import MPCSettings
 from test_bnb import Enumeration, _setup, _states
@@ -175,10 +175,10 @@ def test_a_cold_leaf_that_needs_more_iterations_still_becomes_the_incumbent():
     do not converge in OSQP's first 150 iterations.  The search must still take the FOM
     family's point as its incumbent: without that it ran 9000 QPs in 20 s and returned a
     schedule 5 % worse than the FOM's.  Reference: the paper families by Clarabel."""
-    from pushslider_cg.control.fom import FOMController
-    from pushslider_cg.control.miqp import MIQPController
+    from pushslider_cg.mpc.fom import FOMController
+    from pushslider_cg.miqp import MIQPController
     from pushslider_cg.simulation.scenarios import straight_nominal
-    from pushslider_cg.control.solvers import make_solver
+    from pushslider_cg.mpc.solvers import make_solver
 
     N = 10
     s = MPCSettings(v_t_max=0.3)

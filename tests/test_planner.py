@@ -11,8 +11,8 @@ import pytest
 
 from pushslider_cg.dynamics import native
 from pushslider_cg.dynamics.params import MPCSettings, SliderParams
-from pushslider_cg.control.planner import PlannerSettings, PlanningError, check_goals, dubins_lengths, plan_path, primitives
-from pushslider_cg.control.tracking import PathTracker
+from pushslider_cg.planning.planner import PlannerSettings, PlanningError, check_goals, dubins_lengths, plan_path, primitives
+from pushslider_cg.planning.tracking import PathTracker
 
 from independent import stick_rk4 as _stick_rk4
 
@@ -87,7 +87,7 @@ def test_turning_radius_comes_from_the_motion_cone():
     _, gam = native.load().fn["pscg_dynamics"]([0, 0, 0, 0], [0.05, 0], SliderParams().vector())
     assert prim.u["R"][1] == pytest.approx(0.5 * float(np.asarray(gam)[0, 0]) * 0.05)
     V = prim.twist(np.tile(prim.u["L"][:, None], (1, 200)))
-    from pushslider_cg.control.planner import _integrate
+    from pushslider_cg.planning.planner import _integrate
 
     X = _integrate(np.zeros(4), V, 0.03)
     P = X[:2] + prim.r_x * np.array([np.cos(X[2]), np.sin(X[2])])

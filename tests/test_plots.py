@@ -10,10 +10,10 @@ import pytest
 pytest.importorskip("matplotlib")
 
 from pushslider_cg.simulation import scenarios, simulate  # noqa: E402
-from pushslider_cg.control.fom import FOMController  # noqa: E402
+from pushslider_cg.mpc.fom import FOMController  # noqa: E402
 from pushslider_cg.dynamics.params import MPCSettings, SliderParams  # noqa: E402
 from pushslider_cg.simulation.plant import Plant  # noqa: E402
-from pushslider_cg.plots import make_plots  # noqa: E402
+from pushslider_cg.report.plots import make_plots  # noqa: E402
 
 NAMES = ("path.png", "errors.png", "families.png", "timing.png")
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
@@ -92,7 +92,7 @@ def _pyplot_imported_elsewhere() -> bool:
     code = (
         "import sys, pathlib, tempfile\n"
         "from pushslider_cg import scenarios, simulate\n"
-        "from pushslider_cg.plots import make_plots\n"
+        "from pushslider_cg.report.plots import make_plots\n"
         "from pushslider_cg.dynamics.params import SliderParams\n"
         "sc = scenarios.LineScenario(duration=0.3)\n"
         "log = simulate.RunLog('line'); log.final_state = sc.initial_state()\n"

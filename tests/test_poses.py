@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from pushslider_cg import config as config_mod
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.simulation.plant import Plant
 from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 

@@ -11,11 +11,11 @@ from conftest import FailingSolver, line_nominal
 from pushslider_cg import run
 from pushslider_cg.simulation import scenarios, simulate
 from pushslider_cg.simulation.disturbances import DisturbanceSettings
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import SliderParams
 from pushslider_cg.simulation.plant import Plant
-from pushslider_cg.control.solvers import QPResult, make_solver
-from pushslider_cg.control.solvers.base import QPSolver
+from pushslider_cg.mpc.solvers import QPResult, make_solver
+from pushslider_cg.mpc.solvers.base import QPSolver
 
 H, N = 0.03, 35
 

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from conftest import line_nominal
-from pushslider_cg.control.fom import FOMController, family_solver
+from pushslider_cg.mpc.fom import FOMController, family_solver
 from pushslider_cg.dynamics.params import MPCSettings
-from pushslider_cg.control.solvers import make_solver
-from pushslider_cg.control.solvers.scaled import ScaledSolver
+from pushslider_cg.mpc.solvers import make_solver
+from pushslider_cg.mpc.solvers.scaled import ScaledSolver
 
 
 @pytest.fixture(scope="module")

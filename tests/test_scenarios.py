@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from pushslider_cg.simulation import plant, scenarios, simulate
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings
 
 

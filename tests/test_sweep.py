@@ -10,6 +10,8 @@ import numpy as np
 import pytest
 
 from pushslider_cg import sweep
+from pushslider_cg.sweeps import aggregate, design
+from pushslider_cg.sweeps import rows as sweep_rows
 
 REPO = Path(__file__).resolve().parent.parent
 SHORT = ["--runs", "4", "--seed", "3", "--set", "scenario.duration=2.4", "--perturb-max", "0", "0.01", "15", "0.005",
@@ -18,7 +20,7 @@ SHORT = ["--runs", "4", "--seed", "3", "--set", "scenario.duration=2.4", "--pert
 
 def deterministic(path):
     rows = list(csv.DictReader(path.open()))
-    return [{k: v for k, v in r.items() if k not in sweep.TIMING_FIELDS} for r in rows]
+    return [{k: v for k, v in r.items() if k not in sweep_rows.TIMING_FIELDS} for r in rows]
 
 
 @pytest.mark.slow
@@ -104,7 +106,7 @@ def test_mismatch_scales_the_plant_and_leaves_the_model():
 def test_random_targets_are_in_reach():
     rng = np.random.default_rng(0)
     for _ in range(200):
-        pts = np.array(sweep.random_targets(rng, 3))
+        pts = np.array(design.random_targets(rng, 3))
         legs = np.diff(np.vstack([[0, 0], pts]), axis=0)
         d = np.hypot(*legs.T)
         assert 0.15 - 1e-3 <= d[0] <= 0.30 + 1e-3 and np.all((d[1:] >= 0.08 - 1e-3) & (d[1:] <= 0.22 + 1e-3))
@@ -171,10 +173,10 @@ def test_bad_sweep_options_exit_2_with_one_message(args, needle, capsys, tmp_pat
 
 
 def test_wilson_interval():
-    assert sweep.wilson(0, 0) == [None, None]
-    lo, hi = sweep.wilson(200, 200)
+    assert aggregate.wilson(0, 0) == [None, None]
+    lo, hi = aggregate.wilson(200, 200)
     assert hi == 1.0 and lo == pytest.approx(0.9812, abs=1e-3)
-    assert math.isclose(sum(sweep.wilson(5, 10)), 1.0)
+    assert math.isclose(sum(aggregate.wilson(5, 10)), 1.0)
 
 
 def test_a_targets_sweep_runs_random_target_sets_and_aggregates_them(tmp_path):

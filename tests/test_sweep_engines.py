@@ -12,7 +12,9 @@ from pathlib import Path
 
 import pytest
 
-from pushslider_cg import sweep, sweep_engines
+from pushslider_cg import sweep
+from pushslider_cg.sweeps import engines as sweep_engines
+from pushslider_cg.sweeps import rows as sweep_rows
 
 REPO = Path(__file__).resolve().parent.parent
 N = 16  # runs of the reference sweep; smaller sweeps are its first runs (run i's conditions do not depend on N)
@@ -26,7 +28,7 @@ pytestmark = pytest.mark.slow  # starts interpreters and Dask clusters: ~50 s
 def deterministic(path: Path) -> list[dict]:
     """Every column but the wall times, in file order."""
     rows = list(csv.DictReader(path.open(newline="")))
-    return [{k: v for k, v in r.items() if k not in sweep.TIMING_FIELDS} for r in rows]
+    return [{k: v for k, v in r.items() if k not in sweep_rows.TIMING_FIELDS} for r in rows]
 
 
 def sweep_cmd(out: Path, *args) -> list[str]:
@@ -279,18 +281,18 @@ def test_pool_reruns_the_runs_of_a_dead_worker_once_and_gives_up_on_a_run_that_a
 
 def test_runs_csv_is_cut_at_its_last_full_line_checked_and_sorted_with_one_row_per_run(tmp_path):
     path = tmp_path / "runs.csv"
-    with sweep.RowWriter(path) as w:
+    with sweep_rows.RowWriter(path) as w:
         for run, ok in ((2, True), (0, False), (2, False), (1, True)):  # finish order, run 2 twice
             w.write({"run": run, "success": ok, "stop_reason": "line one\nline two", "wall_s": 0.5 + run})
     whole = path.read_bytes()
     with path.open("ab") as f:
         f.write(b"3,99,0")  # killed mid-row
-    assert sweep.finished_runs(path, 3) == ({0, 1, 2}, 1)  # run 2 counted once, as first written (succeeded)
+    assert sweep_rows.finished_runs(path, 3) == ({0, 1, 2}, 1)  # run 2 counted once, as first written (succeeded)
     assert path.read_bytes() == whole
     with pytest.raises(ValueError, match=r"line 2 of .* is not a row of this sweep \(2 runs\)"):
-        sweep.finished_runs(path, 2)
-    sweep.sort_rows(path)
-    rows = sweep.read_rows(path)
+        sweep_rows.finished_runs(path, 2)
+    sweep_rows.sort_rows(path)
+    rows = sweep_rows.read_rows(path)
     assert [(r["run"], r["success"], r["wall_s"]) for r in rows] == [(0, False, 0.5), (1, True, 1.5), (2, True, 2.5)]
     assert rows[0]["stop_reason"] == "line one line two" and rows[0]["error"] is None
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from pushslider_cg.simulation import plant, scenarios, simulate
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings
 
 # counter-clockwise, 45 deg per leg: headings 0, 45, 90, 135, 180, 225 deg

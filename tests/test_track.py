@@ -15,8 +15,8 @@ import pytest
 
 from pushslider_cg import config as config_mod
 from pushslider_cg.dynamics import native
-from pushslider_cg.control import references as refs
-from pushslider_cg.control.fom import FOMController
+from pushslider_cg.planning import references as refs
+from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.dynamics.params import MPCSettings, SliderParams
 from pushslider_cg.simulation.plant import Plant
 from pushslider_cg.simulation.simulate import RunLog, Tick, run_closed_loop, summarize

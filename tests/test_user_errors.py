@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 
 from pushslider_cg import config, run, user_input
-from pushslider_cg.progress import ProgressBar
+from pushslider_cg.report.progress import ProgressBar
 from pushslider_cg.simulation.simulate import tick_count
 
 REPO = Path(__file__).resolve().parent.parent
@@ -422,7 +422,7 @@ def test_sweep_without_matplotlib(tmp_path):
 
 
 def test_compare_needs_no_matplotlib():
-    p = cli("", code="import sys; sys.modules['matplotlib'] = None; import pushslider_cg.compare, pushslider_cg.control.miqp; "
+    p = cli("", code="import sys; sys.modules['matplotlib'] = None; import pushslider_cg.compare, pushslider_cg.miqp; "
                      "print('ok')")
     assert p.returncode == 0 and p.stdout.strip() == "ok", p.stderr
 
@@ -474,7 +474,8 @@ def _short_line_run():
 
 def test_errors_figure_draws_the_success_band_beside_the_settle_band():
     pytest.importorskip("matplotlib")
-    from pushslider_cg import SliderParams, plots
+    from pushslider_cg import SliderParams
+    from pushslider_cg.report import plots
 
     log, s, sc = _short_line_run()
     fig = plots._errors_figure(plots._Run.from_log(log, s), s, sc, SliderParams())
@@ -500,7 +501,7 @@ def test_errors_figure_draws_the_success_band_beside_the_settle_band():
 
 def test_timing_figure_labels_the_period_on_its_axis():
     pytest.importorskip("matplotlib")
-    from pushslider_cg import plots
+    from pushslider_cg.report import plots
 
     log, s, _ = _short_line_run()
     fig = plots._timing_figure(plots._Run.from_log(log, s), log, s)

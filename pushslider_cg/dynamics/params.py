@@ -14,7 +14,7 @@ import numpy as np
 
 from ..user_input import check_known, did_you_mean
 
-__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "mean_radius_rectangle", "check_positive", "check_finite"]
+__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "check_numbers", "mean_radius_rectangle", "check_positive", "check_finite"]
 
 
 def check_finite(name: str, value) -> float:
@@ -41,6 +41,17 @@ def check_vector(name: str, value, n: int) -> np.ndarray:
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"{name} must be finite, got {arr.tolist()}")
     return arr
+
+
+def check_numbers(name: str, value, n: int) -> tuple:
+    """``value`` as a tuple of n finite floats (a settings vector), or ValueError naming ``name``;
+    a string is refused whole, never read one character at a time."""
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
+        raise ValueError(f"{name} must be a list of {n} numbers, got {value!r}")
+    vals = tuple(check_finite(f"{name}[{i}]", e) for i, e in enumerate(value))
+    if len(vals) != n:
+        raise ValueError(f"{name} must have {n} entries, got {len(vals)}: {list(value)!r}")
+    return vals
 
 
 def check_positive(name: str, value) -> float:

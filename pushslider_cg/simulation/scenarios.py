@@ -21,11 +21,11 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from ..dynamics.params import check_finite, check_positive
-from ..control.planner import PlannerSettings, check_goals, plan_path
-from ..control.tracking import PathTracker
+from ..dynamics.params import check_finite, check_numbers, check_positive
+from ..planning.planner import PlannerSettings, check_goals, plan_path
+from ..planning.tracking import PathTracker
 from ..user_input import check_choice, check_known
-from ..control.obstacles import check_obstacles, plan_clear_route
+from ..planning.obstacles import check_obstacles, plan_clear_route
 from .track import TRACK_KEYS, TrackScenario
 
 SCENARIOS = ("line", "targets", "poses", "track")
@@ -91,8 +91,8 @@ class LineScenario(_ConfiguredStart):
         self.velocity = check_positive("scenario.velocity", self.velocity)
         self.duration = check_positive("scenario.duration", self.duration)
         self.perturb_at_x = check_finite("scenario.perturb_at_x", self.perturb_at_x)
-        self.perturbation = _vector("scenario.perturbation", self.perturbation, 4)
-        self.x0 = _vector("scenario.x0", self.x0, 4)
+        self.perturbation = check_numbers("scenario.perturbation", self.perturbation, 4)
+        self.x0 = check_numbers("scenario.x0", self.x0, 4)
         self.reset()
 
     def reset(self):
@@ -159,8 +159,8 @@ class _GoalScenario(_ConfiguredStart):
         self.duration = check_positive("scenario.duration", self.duration)
         self.tolerance = check_positive("scenario.tolerance", self.tolerance)
         self.angle_tolerance_deg = check_positive("scenario.angle_tolerance_deg", self.angle_tolerance_deg)
-        self.x0 = _vector("scenario.x0", self.x0, 4)
-        self.perturbation = _vector("scenario.perturbation", self.perturbation, 4)
+        self.x0 = check_numbers("scenario.x0", self.x0, 4)
+        self.perturbation = check_numbers("scenario.perturbation", self.perturbation, 4)
         self.perturb_at_s = check_finite("scenario.perturb_at_s", self.perturb_at_s)
         if self.perturb_at_s < 0:
             raise ValueError(f"scenario.perturb_at_s must be >= 0, got {self.perturb_at_s!r}")
@@ -393,15 +393,6 @@ def _deg_to_rad_state(v) -> np.ndarray:
     x = np.array(v, float)
     x[2] = math.radians(x[2])
     return x
-
-
-def _vector(name, v, n):
-    if isinstance(v, (str, bytes, dict)) or not hasattr(v, "__iter__"):
-        raise ValueError(f"{name} must be a list of {n} numbers, got {v!r}")
-    vals = tuple(check_finite(f"{name}[{i}]", e) for i, e in enumerate(v))
-    if len(vals) != n:
-        raise ValueError(f"{name} must have {n} entries, got {len(vals)}: {list(v)!r}")
-    return vals
 
 
 def key_hints(name: str) -> dict:

@@ -309,7 +309,7 @@ def goal_summary(log: RunLog, scenario) -> dict:
         out["final_distance_m"], out["final_error"] = None, None
     out.update(planning_summary(log, scenario))
     if getattr(scenario, "obstacles", ()):  # the smallest clearance reached; a hit is a failure (obstacles.py)
-        from ..control.obstacles import clearance_summary
+        from ..planning.obstacles import clearance_summary
 
         xs = np.array([k.x for k in log.ticks] + [log.final_state]).reshape(-1, 4)
         out.update(clearance_summary(xs[np.all(np.isfinite(xs[:, :3]), axis=1)], scenario,

@@ -27,9 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..control import references as refs
-from ..control.obstacles import check_obstacles, check_start, clearance_summary, min_clearance
-from ..dynamics.params import check_finite, check_positive
+from ..planning import references as refs
+from ..planning.obstacles import check_obstacles, check_start, clearance_summary, min_clearance
+from ..dynamics.params import check_finite, check_numbers, check_positive
 
 SETTLE_S = 2.0  # the errors are judged after this long (the start of the reference)
 REST_S = 1.0  # the run lasts the reference and this long at rest at its end
@@ -58,7 +58,6 @@ class TrackScenario:
     margin: float = 0.0
 
     def __post_init__(self):
-        from .scenarios import _vector
         from ..user_input import check_choice
 
         check_choice("scenario.reference", self.reference, refs.KINDS)
@@ -83,8 +82,8 @@ class TrackScenario:
         # the run's length: the reference and REST_S at rest at its end, unless set
         self.duration = self.ref.duration + REST_S if self.duration is None else \
             check_positive("scenario.duration", self.duration)
-        self.x0 = None if self.x0 is None else _vector("scenario.x0", self.x0, 4)
-        self.perturbation = _vector("scenario.perturbation", self.perturbation, 4)
+        self.x0 = None if self.x0 is None else check_numbers("scenario.x0", self.x0, 4)
+        self.perturbation = check_numbers("scenario.perturbation", self.perturbation, 4)
         self.perturb_at_s = check_finite("scenario.perturb_at_s", self.perturb_at_s)
         if self.perturb_at_s < 0:
             raise ValueError(f"scenario.perturb_at_s must be >= 0, got {self.perturb_at_s!r}")

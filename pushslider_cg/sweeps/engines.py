@@ -30,7 +30,7 @@ from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from typing import Callable, Iterable, Iterator
 
-from . import __version__
+from .. import __version__
 
 ENGINES = ("processes", "dask")
 MAX_ATTEMPTS = 3  # a run is tried at most this often when its worker dies under it

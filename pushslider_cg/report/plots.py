@@ -12,8 +12,8 @@ import pathlib
 
 import numpy as np
 
-from .dynamics.params import SliderParams
-from .simulation.simulate import FINAL_THETA_DEG, FINAL_Y_M, SETTLE_THETA_DEG as _SETTLE_THETA_DEG, SETTLE_Y_M, RunLog
+from ..dynamics.params import SliderParams
+from ..simulation.simulate import FINAL_THETA_DEG, FINAL_Y_M, SETTLE_THETA_DEG as _SETTLE_THETA_DEG, SETTLE_Y_M, RunLog
 
 __all__ = ["make_plots"]
 
