@@ -8,6 +8,7 @@ COMMANDS = (
     ("sweep", "Monte Carlo robustness sweep of the FOM controller: runs.csv, aggregate.json, sweep.png"),
     ("compare", "FOM against the exact MIQP (branch and bound, or Bonmin): the cost gap, closed loops"),
     ("bench", "time per control tick, part by part, per QP backend and for the C controller"),
+    ("identify", "estimate c and mu_p (with 95 % intervals) from a trajectory CSV or probe pushes: a [model] TOML"),
     ("build", "compile the model library (and --controller, --blocked-miqp: the C controllers) ahead of time"),
     ("control.ccontroller", "the generated C controller's tick against the Python one"),
 )

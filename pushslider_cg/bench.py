@@ -419,7 +419,7 @@ BENCH_SOLVERS = ("osqp", "osqp-tight", "osqp-loose", "osqp-raw", "clarabel", "c"
 
 
 def main(argv=None) -> int:
-    from .user_input import check_output_file, unknown_message
+    from .user_input import check_option, check_output_file, unknown_message
 
     ap = argparse.ArgumentParser(prog="python -m pushslider_cg.bench", description=__doc__.splitlines()[0],
                                  formatter_class=argparse.ArgumentDefaultsHelpFormatter)
@@ -450,13 +450,23 @@ def main(argv=None) -> int:
         MPCSettings(N=args.N)
         if args.reps < 1 or args.warmup < 0:
             raise ValueError(f"--reps must be >= 1 and --warmup >= 0, got {args.reps} and {args.warmup}")
+        check_option("--ref-ticks", args.ref_ticks, 1)
+        check_option("--miqp-ticks", args.miqp_ticks, 1)
         if args.json is not None:  # before the long work
             check_output_file(args.json, "--json")
+        from .dynamics import native
+
+        native.check_cache()  # an unsafe build folder: one line, exit 2, nothing loaded
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    out = run_benchmark(scen, solvers, args.N, args.reps, args.warmup, args.ref_ticks,
-                        progress=lambda s: print(s, file=sys.stderr, flush=True), miqp_ticks=args.miqp_ticks)
+    try:
+        out = run_benchmark(scen, solvers, args.N, args.reps, args.warmup, args.ref_ticks,
+                            progress=lambda s: print(s, file=sys.stderr, flush=True), miqp_ticks=args.miqp_ticks)
+    except KeyboardInterrupt:  # Ctrl-C: one line, no traceback
+        print("interrupted (Ctrl-C): no table printed" + (f", {args.json} not written" if args.json else ""),
+              file=sys.stderr)
+        return 130
     print(format_table(out))
     if args.json:
         args.json.write_text(json.dumps(out, indent=2) + "\n")

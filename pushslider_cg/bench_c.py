@@ -4,6 +4,7 @@ difference)."""
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 
 import numpy as np
@@ -77,7 +78,25 @@ def main(argv=None) -> int:
     ap.add_argument("--py-repeats", type=int, default=3)
     ap.add_argument("--threads", default="1,2", help="comma-separated n_threads of the C controller (default 1,2)")
     args = ap.parse_args(argv)
-    threads = tuple(int(v) for v in args.threads.split(",") if v.strip())
+    from .user_input import check_option
+
+    try:
+        check_option("--c-repeats", args.c_repeats, 1)
+        check_option("--py-repeats", args.py_repeats, 1)
+        try:
+            threads = tuple(int(v) for v in args.threads.split(",") if v.strip())
+        except ValueError:
+            raise ValueError(f"--threads expects comma-separated integers, got {args.threads!r}") from None
+        if not threads:
+            raise ValueError(f"--threads names no thread count, got {args.threads!r}")
+        for nt in threads:
+            check_option("--threads", nt, 1)
+        from .dynamics import native
+
+        native.check_cache()  # an unsafe build folder: one line, exit 2, nothing loaded
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     res = benchmark(tuple(args.scenario or ("line", "targets")), args.c_repeats, args.py_repeats, threads)
     print(f"{'scenario':10} {'ticks':>6} {'what':>10} {'median':>9} {'p95':>9} {'p99':>9} {'speed-up':>9} "
           f"{'du0 m/s':>9}  (ms)")

@@ -71,8 +71,9 @@ def main(argv=None) -> int:
                     help="candidate headings at each point goal")
     ap.add_argument("--json", type=Path, default=None, help="write the figures here")
     a = ap.parse_args(argv)
-    if a.sets < 1:
-        print(f"error: --sets must be >= 1, got {a.sets}", file=sys.stderr)
+    if a.sets < 1 or a.seed < 0:
+        print(f"error: --sets must be >= 1, got {a.sets}" if a.sets < 1 else f"error: --seed must be >= 0, got {a.seed}",
+              file=sys.stderr)
         return 2
     if a.json is not None:
         from .user_input import check_output_file

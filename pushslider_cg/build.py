@@ -109,6 +109,9 @@ def main(argv=None) -> int:
                     print(folder)
                     return 0
                 built.append((CONTROLLER_LABELS[kind], folder, what_happened))
+    except native.UnsafeBuildFolder as e:  # a build folder another user could write: nothing built or loaded
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     except (RuntimeError, OSError) as e:  # NativeBuildError, ControllerBuildError (RuntimeErrors), disk
         print(f"error: {e}", file=sys.stderr)
         return 1

@@ -451,23 +451,41 @@ def main(argv=None) -> int:
             family_set(s, 10)
         if args.every < 1:
             raise ValueError(f"--every must be >= 1, got {args.every}")
+        from .user_input import check_option
+
+        check_option("--loop-N", args.loop_N, 1)
+        check_option("--duration", args.duration, 0, strict=True)
+        check_option("--j-floor", args.j_floor, 0)
+        try:  # --blocks against the horizon the MIQP gets
+            ms.block_lengths(ms.N or args.loop_N or MPCSettings().N)
+        except ValueError as e:
+            raise ValueError(f"--blocks: {e}") from None
+        from .dynamics import native
+
+        native.check_cache()  # an unsafe build folder: one line, exit 2, nothing loaded
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     names = ["line", "targets"] if args.scenario == "both" else [args.scenario]
     prog = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     results = {}
-    for name in names:
-        if args.closed_loop:
-            res = closed_loop(name, miqp_settings=ms, loop_N=args.loop_N, duration=args.duration, progress=prog)
-            print(format_closed_loop(res))
-        else:
-            res = compare_scenario(name, miqp_settings=ms, sets=sets, every=args.every, loop_N=args.loop_N,
-                                   duration=args.duration, j_floor=args.j_floor, check_against=args.check_against,
-                                   progress=prog)
-            print(format_table(res, sets))
-        results[name] = res
-        print()
+    try:
+        for name in names:
+            if args.closed_loop:
+                res = closed_loop(name, miqp_settings=ms, loop_N=args.loop_N, duration=args.duration, progress=prog)
+                print(format_closed_loop(res))
+            else:
+                res = compare_scenario(name, miqp_settings=ms, sets=sets, every=args.every, loop_N=args.loop_N,
+                                       duration=args.duration, j_floor=args.j_floor,
+                                       check_against=args.check_against, progress=prog)
+                print(format_table(res, sets))
+            results[name] = res
+            print()
+    except KeyboardInterrupt:  # Ctrl-C: one line, no traceback
+        done = f" ({', '.join(results)}: printed above)" if results else ""
+        print(f"interrupted (Ctrl-C): {len(results)} of {len(names)} scenarios compared{done}"
+              + (f"; {args.json} not written" if args.json else ""), file=sys.stderr)
+        return 130
     if args.json:
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1, default=_json_default)

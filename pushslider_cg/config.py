@@ -26,7 +26,9 @@ import sys
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
+from .mpc.adaptation import AdaptSettings
 from .simulation.disturbances import DisturbanceSettings
+from .simulation.plants import PLANT_KEYS, PlantSettings, require_engine
 from .dynamics.params import SLIDER_KEYS, MPCSettings, SliderParams, settings_from_dict
 from .simulation.scenarios import SCENARIO_KEYS, SCENARIOS, key_hints, make_scenario
 from .user_input import check_choice, check_known, read_text_file
@@ -36,10 +38,10 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover
     import tomli as tomllib
 
-SECTIONS = ("scenario", "plant", "model", "mpc", "disturbance", "miqp")
+SECTIONS = ("scenario", "plant", "model", "mpc", "adapt", "disturbance", "miqp")
 MODES = ("fom", "miqp")
 RUN_KEYS = ("scenario", "mode")
-PLANT_ONLY_KEYS = ("substeps",)  # settings of the simulator, not of a slider
+PLANT_ONLY_KEYS = PLANT_KEYS  # settings of the simulator (engine, limit surface, support, substeps), not of a slider
 # Keys that are printed for information (summary.json, --print-config json) but are not settings.
 DERIVED_HINTS = {"c_overridden": "printed for information: set c to override the computed value",
                  "c_override": "it is called c in a configuration"}
@@ -63,19 +65,20 @@ class RunConfig:
     mpc: dict = field(default_factory=dict)
     disturbance: dict = field(default_factory=dict)
     miqp: dict = field(default_factory=dict)
+    adapt: dict = field(default_factory=dict)
 
     # ---- resolved objects (each raises ValueError naming the bad field) ----
     def make_scenario(self):
         return make_scenario(self.scenario_name, **self.scenario)
 
     def plant_params(self) -> SliderParams:
-        return SliderParams.from_dict({k: v for k, v in self.plant.items() if k != "substeps"}, "plant")
+        return SliderParams.from_dict({k: v for k, v in self.plant.items() if k not in PLANT_KEYS}, "plant")
+
+    def plant_settings(self) -> PlantSettings:
+        return PlantSettings.from_dict({k: v for k, v in self.plant.items() if k in PLANT_KEYS}, "plant")
 
     def plant_substeps(self) -> int:
-        n = self.plant.get("substeps", 10)
-        if isinstance(n, bool) or not isinstance(n, int) or n < 1:  # TOML integers are int
-            raise ValueError(f"plant.substeps must be an integer >= 1, got {n!r}")
-        return n
+        return self.plant_settings().substeps
 
     def model_params(self) -> SliderParams:
         return SliderParams.from_dict(self.model, "model")
@@ -89,6 +92,9 @@ class RunConfig:
         d.update(self.mpc)
         return settings_from_dict(MPCSettings, d, "mpc")
 
+    def adapt_settings(self) -> AdaptSettings:
+        return AdaptSettings.from_dict(self.adapt, "adapt")
+
     def disturbance_settings(self) -> DisturbanceSettings:
         return DisturbanceSettings.from_dict(self.disturbance, "disturbance")
 
@@ -100,11 +106,12 @@ class RunConfig:
                 raise ValueError(f"config: {sec} must be a section [{sec}], got {getattr(self, sec)!r}")
         check_keys(self)
         sc, plant, model, mpc = self.make_scenario(), self.plant_params(), self.model_params(), self.mpc_settings()
-        self.plant_substeps(), self.disturbance_settings()
+        require_engine(self.plant_settings()), self.disturbance_settings(), self.adapt_settings()
         if self.mode == "miqp" or self.miqp:
             from .miqp import MIQPSettings  # imported only when asked for
 
-            MIQPSettings.from_dict(self.miqp)
+            ms = MIQPSettings.from_dict(self.miqp)
+            ms.block_lengths(ms.N or mpc.N)  # miqp.blocks against the horizon the MIQP gets
         _check_consistent(sc, plant, model, mpc)
         return self
 
@@ -113,9 +120,10 @@ class RunConfig:
         sc = self.make_scenario()
         scen = {k: _plain(getattr(sc, k)) for k in sorted(SCENARIO_KEYS[self.scenario_name])}
         plant = self.plant_params().to_dict()
-        plant["substeps"] = self.plant_substeps()
+        plant.update(self.plant_settings().to_dict())
         out = {"run": {"scenario": self.scenario_name, "mode": self.mode}, "scenario": scen,
                "plant": plant, "model": self.model_params().to_dict(), "mpc": self.mpc_settings().to_dict(),
+               "adapt": self.adapt_settings().to_dict(),
                "disturbance": self.disturbance_settings().to_dict()}
         if self.mode == "miqp" or self.miqp:
             from .miqp import MIQPSettings  # imported only when asked for
@@ -128,12 +136,36 @@ class RunConfig:
         return resolved_to_toml(self.resolved())
 
 
+def make_controller(cfg: RunConfig):
+    """The controller the configuration names: the FOM (with the online estimate of c unless
+    [adapt] c = false) or the MIQP."""
+    slider, settings = cfg.model_params(), cfg.mpc_settings()
+    if cfg.mode == "fom":
+        from .mpc.fom import FOMController
+
+        fom = FOMController(slider, settings)
+        adapt = cfg.adapt_settings()
+        if not adapt.active:
+            return fom
+        from .mpc.adaptation import AdaptiveController
+
+        return AdaptiveController(fom, adapt)
+    from . import miqp  # imported only when asked for
+
+    ms = miqp.MIQPSettings.from_dict(cfg.miqp)
+    if ms.solver == "bonmin":
+        miqp.require_bonmin()
+    return miqp.MIQPController(slider=slider, settings=settings, miqp=ms)
+
+
+
 def section_keys(scenario_name: str = "line", with_miqp: bool = False) -> dict:
     """The keys a user may set, per section (``[run]`` included)."""
     keys = {"run": RUN_KEYS, "scenario": SCENARIO_KEYS.get(scenario_name, ()),
             "plant": SLIDER_KEYS + PLANT_ONLY_KEYS, "model": SLIDER_KEYS,
             "mpc": tuple(f.name for f in fields(MPCSettings)),
-            "disturbance": tuple(f.name for f in fields(DisturbanceSettings))}
+            "disturbance": tuple(f.name for f in fields(DisturbanceSettings)),
+            "adapt": tuple(f.name for f in fields(AdaptSettings))}
     if with_miqp:
         from .miqp import MIQPSettings  # imported only when asked for
 
@@ -236,11 +268,16 @@ def _plain(v):
     return v
 
 
-def parse_value(text: str):
-    """A TOML value (number, bool, array, quoted string); bare words are strings."""
+def parse_value(text: str, key: str | None = None):
+    """A TOML value (number, bool, array, inline table, quoted string); bare words are strings.
+    A value that begins like an array, a table or a quoted string but is not valid TOML
+    (``[10,30,1,0``) is a ValueError naming ``key``, never a string read further on."""
     try:
         return tomllib.loads(f"v = {text}")["v"]
-    except tomllib.TOMLDecodeError:
+    except tomllib.TOMLDecodeError as e:
+        if text.lstrip()[:1] in ("[", "{", '"', "'"):
+            where = f"--set {key}" if key else "--set"
+            raise ValueError(f"{where}: {text!r} is not a valid TOML value ({e})") from None
         return text
 
 
@@ -270,7 +307,7 @@ def load(path: Path | None, overrides: list[str] = (), scenario: str | None = No
             check_known("", [sec], known_sections, what="section")
         except ValueError as e:
             raise ValueError(f"--set {item!r}: {e}") from None
-        data.setdefault(sec, {})[name] = parse_value(value.strip())
+        data.setdefault(sec, {})[name] = parse_value(value.strip(), key.strip())
     run = data.pop("run", {})
     check_known("run", run, RUN_KEYS)
     cfg = RunConfig(scenario_name=scenario or run.get("scenario", "line"), mode=mode or run.get("mode", "fom"),

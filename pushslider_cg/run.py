@@ -77,6 +77,24 @@ def long_run_warning(n_ticks: int, h: float, duration: float, limit: int = LONG_
             f"~{minutes:.0f} min at ~1 ms per tick; Ctrl-C stops it")
 
 
+TESTED_HORIZON_S = 1.5  # N h of the tested horizons (N = 35 and 50 at h = 30 ms): docs/tuning.md
+
+
+def long_horizon_warning(N: int, h: float, limit_s: float = TESTED_HORIZON_S) -> str | None:
+    """The warning before a run whose horizon N h exceeds the tested ``limit_s``, or None.
+
+    Not a defect but the tuning (docs/tuning.md): with the default weights a longer horizon
+    converges to the infinite-horizon optimum of the stage cost, which corrects a lateral error
+    with a time constant of about 3.7 s, and the paper's families hold the contact fixed after
+    their first step for the whole horizon."""
+    if N * h <= limit_s + 1e-9:
+        return None
+    return (f"horizon N h = {N} x {h:g} s = {N * h:.2f} s is longer than the tested {limit_s:g} s "
+            f"(N <= {int(round(limit_s / h))} at this h): with the default weights the controller "
+            f"corrects more slowly, not faster (line, N = 200: final |y| 5.5 mm after 6 s); "
+            f"see docs/tuning.md")
+
+
 def slow_tick_warning(summary: dict) -> str | None:
     """The warning after a run whose median controller time per tick exceeds the period."""
     med, h = summary["tick_ms"]["median"], summary.get("h_s")
@@ -86,18 +104,7 @@ def slow_tick_warning(summary: dict) -> str | None:
             f"in real time at this h")
 
 
-def make_controller(cfg: config_mod.RunConfig):
-    slider, settings = cfg.model_params(), cfg.mpc_settings()
-    if cfg.mode == "fom":
-        from .mpc.fom import FOMController
-
-        return FOMController(slider, settings)
-    from . import miqp  # imported only when asked for
-
-    ms = miqp.MIQPSettings.from_dict(cfg.miqp)
-    if ms.solver == "bonmin":
-        miqp.require_bonmin()
-    return miqp.MIQPController(slider=slider, settings=settings, miqp=ms)
+make_controller = config_mod.make_controller  # the controller a configuration names (config.py)
 
 
 def write_trajectory(path: Path, log) -> None:
@@ -143,6 +150,15 @@ def format_summary(s: dict) -> str:
     if tm["median"] is not None:
         rows.append(("tick time", f"median {tm['median']:.3f} ms, p95 {tm['p95']:.3f} ms, max {tm['max']:.3f} ms "
                                   f"(period {s['h_s'] * 1e3:.0f} ms)"))
+    if s.get("plant"):
+        pm = s.get("plant_step_ms") or {}
+        rows.append(("plant", s["plant"] + (f"; its step: median {pm['median']:.2f} ms per period, apart from "
+                                            f"the tick" if pm.get("median") is not None else "")))
+    if s.get("adapt"):
+        ad = s["adapt"]
+        rows.append(("c estimate", f"model {ad['c_model_m'] * 1e3:.1f} mm, final {ad['c_final_m'] * 1e3:.1f} mm "
+                                   f"(range {ad['c_min_m'] * 1e3:.1f}-{ad['c_max_m'] * 1e3:.1f} mm, "
+                                   f"{ad['samples']} samples)"))
     rows += [("families", ", ".join(f"{k} {v}" for k, v in s["family_counts"].items())),
              ("plant modes", ", ".join(f"{k} {v}" for k, v in s["plant_mode_counts"].items())),
              ("fallbacks", s["fallbacks"])]
@@ -216,6 +232,9 @@ def main(argv=None) -> int:
         cfg = config_mod.load(args.config, args.overrides, scenario=args.scenario, mode=args.mode, solver=args.solver)
         if args.print_config:
             return _print_config(cfg, args.print_config)
+        from .dynamics import native
+
+        native.check_cache()  # an unsafe build folder: one line, exit 2, before anything is made
         out = user_input.check_output_dir(args.out or default_out(cfg), "--out")
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
@@ -234,7 +253,7 @@ def _print_config(cfg, fmt: str) -> int:
 
 
 def _run(cfg, args, out: Path) -> int:
-    from .simulation.plant import Plant
+    from .simulation.plants import make_plant
     from .simulation.simulate import run_closed_loop, summarize, tick_count
 
     scenario, plant_params = cfg.make_scenario(), cfg.plant_params()
@@ -242,9 +261,15 @@ def _run(cfg, args, out: Path) -> int:
     warning = long_run_warning(tick_count(scenario.duration, settings.h), settings.h, scenario.duration)
     if warning:
         user_input.warn(warning)
+    warning = long_horizon_warning(settings.N, settings.h) if cfg.mode == "fom" else None
+    if warning:
+        user_input.warn(warning)
     plots = not args.no_plots and user_input.have_matplotlib()
     try:
         controller = make_controller(cfg)
+    except ValueError as e:  # e.g. an unsafe build folder (native.UnsafeBuildFolder): nothing was loaded
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     except RuntimeError as e:  # e.g. the MIQP solver plugin is not available
         print(f"error: {e}", file=sys.stderr)
         return 1
@@ -258,11 +283,13 @@ def _run(cfg, args, out: Path) -> int:
         return 2
     for line in notes:
         print(line, file=sys.stderr)
+    plant_settings = cfg.plant_settings()
+    plant = make_plant(plant_params, plant_settings)
     print(f"{cfg.scenario_name} scenario, {cfg.mode} controller ({settings.solver}), N = {settings.N}, "
-          f"h = {settings.h} s; writing to {out}/", file=sys.stderr)
+          f"h = {settings.h} s, plant: {plant_settings.label}; writing to {out}/", file=sys.stderr)
     progress = Progress(f"{cfg.scenario_name}/{cfg.mode}", enabled=not args.quiet)
     try:
-        log = run_closed_loop(scenario, controller, Plant(plant_params), cfg.plant_substeps(), progress,
+        log = run_closed_loop(scenario, controller, plant, plant_settings.substeps, progress,
                               disturbance=cfg.disturbance_settings())
     except KeyboardInterrupt:  # Ctrl-C: say so in one line, no traceback
         progress.close("interrupted")
@@ -274,6 +301,9 @@ def _run(cfg, args, out: Path) -> int:
         f"{controller.miqp.solver} (QPs: osqp)" if controller.miqp.solver == "bnb"
         else f"bonmin (FOM fallback: {settings.solver})")
     summary = summarize(log, scenario, cfg.mode, solver)
+    summary["plant"] = plant_settings.label
+    if hasattr(controller, "estimator"):
+        summary["adapt"] = controller.report()
     summary["h_s"] = settings.h
     summary["duration_s"] = scenario.duration
     summary["p_y_max_m"] = settings.p_y_max

@@ -59,6 +59,9 @@ examples:
   python -m pushslider_cg.sweep --noise-std 0 0.001 1 0 --delay-ticks 2 --pushes-rate-hz 0.3 --runs 100
   python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tcp://HOST:8786 --out runs/big
   python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tcp://HOST:8786 --out runs/big --resume
+  python -m pushslider_cg.sweep --runs 20000 --engine dask --scheduler tls://HOST:8786 --tls-ca-file ca.pem \
+      --tls-cert client.pem --tls-key client-key.pem --out runs/big
+  python -m pushslider_cg.sweep --runs 200 --engine dask --tls-local       # a local cluster over TLS
 """
 
 
@@ -81,8 +84,16 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--engine", default="processes",
                     help="processes (default: local worker processes) or dask (pip install 'pushslider_cg[dask]')")
     ap.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                    help="dask: submit to the running Dask scheduler at ADDRESS (tcp://host:port) instead of "
-                         "starting a LocalCluster of --workers processes")
+                    help="dask: submit to the running Dask scheduler at ADDRESS (tls://host:port with the --tls-* "
+                         "files; tcp://host:port is unauthenticated) instead of starting a LocalCluster of "
+                         "--workers processes")
+    ap.add_argument("--tls-ca-file", default=None, metavar="CA.pem",
+                    help="dask, tls:// scheduler: the CA certificate the cluster's certificates are signed by")
+    ap.add_argument("--tls-cert", default=None, metavar="CERT.pem", help="dask, tls:// scheduler: this client's certificate")
+    ap.add_argument("--tls-key", default=None, metavar="KEY.pem",
+                    help="dask, tls:// scheduler: this client's private key (unless it is in --tls-cert)")
+    ap.add_argument("--tls-local", action="store_true",
+                    help="dask, local cluster: run it over TLS with temporary certificates (needs cryptography)")
     ap.add_argument("--resume", action="store_true",
                     help="continue the sweep in --out: same design (checked against design.json), "
                          "only the runs missing from runs.csv")
@@ -100,6 +111,10 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--mu-g-mismatch", type=float, default=0.0, metavar="F", help="same for mu_g (default 0)")
     ap.add_argument("--c-mismatch", type=float, default=0.0, metavar="F",
                     help="same for c = m_max / f_max, i.e. the pressure distribution (default 0)")
+    ap.add_argument("--m-mismatch", type=float, default=0.0, metavar="F", help="same for the mass m (default 0)")
+    ap.add_argument("--supports", default=None, metavar="S,S",
+                    help="each run's plant support drawn from this list (uniform, corners; exact limit surface "
+                         "and MuJoCo plants), e.g. corners,uniform (default: the configured one)")
     ap.add_argument("--noise-std", default=(0.0, 0.0, 0.0, 0.0), **v4, help="measurement noise std (default 0)")
     ap.add_argument("--delay-ticks", type=int, default=0, help="actuation delay in control periods (default 0)")
     ap.add_argument("--pushes-rate-hz", type=float, default=0.0, help="rate of random pushes (default 0)")
@@ -122,6 +137,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 def _check_options(a) -> None:
     """ValueError naming the option and the value."""
+    if isinstance(a.supports, str):
+        from .simulation.plants import SUPPORTS
+
+        a.supports = [s.strip() for s in a.supports.split(",") if s.strip()]
+        bad = [s for s in a.supports if s not in SUPPORTS]
+        if bad or not a.supports:
+            raise ValueError(f"--supports takes a comma-separated list of {', '.join(SUPPORTS)}, got {bad or a.supports}")
     if a.scenario not in SCENARIOS:
         raise ValueError(f"unknown scenario {a.scenario!r}; choose one of {list(SCENARIOS)}")
     if a.design not in ("random", "grid"):
@@ -137,7 +159,7 @@ def _check_options(a) -> None:
         for i, v in enumerate(getattr(a, name)):
             if not math.isfinite(v) or v < 0:
                 raise ValueError(f"--{name.replace('_', '-')}[{i}] must be finite and >= 0, got {v}")
-    for name in ("mu_p_mismatch", "mu_g_mismatch", "c_mismatch"):
+    for name in ("mu_p_mismatch", "mu_g_mismatch", "c_mismatch", "m_mismatch"):
         v = getattr(a, name)
         if not (math.isfinite(v) and 0 <= v < 1):
             raise ValueError(f"--{name.replace('_', '-')} must be a fraction in [0, 1), got {v}")
@@ -156,14 +178,15 @@ def run_one(task) -> dict:
     row = condition_row(cond)
     t0 = time.perf_counter()
     try:
-        from .mpc.fom import FOMController
-        from .simulation.plant import Plant
+        from .simulation.plants import make_plant
         from .simulation.simulate import run_closed_loop, summarize
 
         cfg = run_config(base, scenario, cond, dist)
         sc, plant_params, settings = cfg.make_scenario(), cfg.plant_params(), cfg.mpc_settings()
-        ctrl = FOMController(cfg.model_params(), settings)
-        log = run_closed_loop(sc, ctrl, Plant(plant_params), cfg.plant_substeps(),
+        plant_settings = cfg.plant_settings()
+        cfg.mode = "fom"  # a sweep runs the FOM
+        ctrl = config_mod.make_controller(cfg)
+        log = run_closed_loop(sc, ctrl, make_plant(plant_params, plant_settings), plant_settings.substeps,
                               disturbance=cfg.disturbance_settings())
         s = summarize(log, sc, "fom", settings.solver)
     except Exception as e:  # noqa: BLE001 - one broken run must not end the sweep
@@ -176,6 +199,8 @@ def run_one(task) -> dict:
                family_failures=sum(ctrl.family_failures.values()),
                pushes_applied=s.get("disturbance", {}).get("pushes_applied", 0),
                tick_ms_median=s["tick_ms"]["median"], tick_ms_max=s["tick_ms"]["max"],
+               perturbation_applied=s.get("perturbation_applied"), plant=plant_settings.label,
+               c_final_mm=_mm(ctrl.report()["c_final_m"]) if hasattr(ctrl, "report") else None,
                wall_s=round(time.perf_counter() - t0, 3), error="")
     if s.get("min_clearance_m") is not None:  # obstacles (obstacles.py)
         row.update(min_clearance_mm=_mm(s["min_clearance_m"]))
@@ -261,6 +286,7 @@ def main(argv=None) -> int:
         options = {"design": a.design, "runs": len(conds), "seed": a.seed, "workers": a.workers,
                    "perturb_max": list(a.perturb_max), "x0_max": list(a.x0_max),
                    "mu_p_mismatch": a.mu_p_mismatch, "mu_g_mismatch": a.mu_g_mismatch, "c_mismatch": a.c_mismatch,
+                   "m_mismatch": a.m_mismatch, "supports": a.supports,
                    "disturbance": dist, "base_config": base_cfg.resolved()}
         if a.design == "grid":
             options.update(levels=a.levels, repeats=a.repeats)
@@ -271,7 +297,14 @@ def main(argv=None) -> int:
         design = design_of(a.scenario, options)
         done, failed = resume_state(out, design, len(conds)) if a.resume else (set(), 0)
         todo = [c for c in conds if c["run"] not in done]
-        engine = sweep_engines.make_engine(a.engine, min(a.workers, max(1, len(todo))), a.scheduler)
+        tls = {"ca_file": a.tls_ca_file, "cert": a.tls_cert, "key": a.tls_key, "local": a.tls_local}
+        if a.engine != "dask" and any(tls.values()):
+            raise ValueError("the --tls-* options need --engine dask")
+        security = sweep_engines.dask_security(a.scheduler, **tls) if a.engine == "dask" else None
+        engine = sweep_engines.make_engine(a.engine, min(a.workers, max(1, len(todo))), a.scheduler, security)
+        from .dynamics import native
+
+        native.check_cache()  # an unsafe build folder: one line, exit 2, before any run
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -280,6 +313,8 @@ def main(argv=None) -> int:
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    for w in getattr(engine, "link_warnings", []):  # before anything is sent over the link
+        user_input.warn(w)
     plots = not a.no_plot and user_input.have_matplotlib()
     if not a.resume:
         (out / "design.json").write_text(json.dumps(design, indent=2) + "\n")

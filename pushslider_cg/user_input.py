@@ -23,7 +23,7 @@ import tempfile
 from pathlib import Path
 
 __all__ = ["closest", "unknown_message", "check_known", "check_choice", "check_output_dir", "check_output_file",
-           "read_text_file", "have_matplotlib", "PLOT_HINT", "stdout_closed_quietly", "warn"]
+           "read_text_file", "have_matplotlib", "PLOT_HINT", "stdout_closed_quietly", "warn", "check_option"]
 
 PLOT_HINT = "matplotlib is not installed, so no plots were drawn: pip install 'pushslider_cg[plot]' to get them"
 
@@ -90,18 +90,34 @@ def did_you_mean(value, choices) -> str:
     return f" (did you mean {c!r}?)" if c else ""
 
 
+def check_option(option: str, value, minimum, strict: bool = False):
+    """A command's numeric option within its range: ``value`` when it is finite and
+    >= ``minimum`` (> with ``strict``), None passed through (the option not given); else
+    ValueError ``--duration must be > 0, got -1.0``."""
+    if value is None:
+        return None
+    import math
+
+    bad = not math.isfinite(value) or (value <= minimum if strict else value < minimum)
+    if bad:
+        raise ValueError(f"{option} must be {'>' if strict else '>='} {minimum:g}, got {value!r}")
+    return value
+
+
 # ----------------------------------------------------------------------------
 # files
 # ----------------------------------------------------------------------------
 def read_text_file(path, option: str = "--config") -> str:
     """The UTF-8 text of an input file, or ValueError naming the option and the file
-    (missing, a folder, unreadable, not text)."""
+    (missing, a folder, a special file such as a FIFO or a device, unreadable, not text)."""
     p = Path(path)
     name = str(p)
     if not p.exists():
         raise ValueError(f"{option} file {name!r} not found")
     if p.is_dir():
         raise ValueError(f"{option} {name!r} is a folder, not a file")
+    if not p.is_file():  # a FIFO, a device (/dev/zero), a socket: reading it could block or never end
+        raise ValueError(f"{option} {name!r} is {_special_kind(p)}, not a regular file")
     try:
         data = p.read_bytes()
     except PermissionError:
@@ -115,6 +131,21 @@ def read_text_file(path, option: str = "--config") -> str:
     except UnicodeDecodeError as e:
         raise ValueError(f"{option} file {name!r} is not UTF-8 text (byte {e.start}: {data[e.start:e.start + 1]!r})") \
             from None
+
+
+def _special_kind(p: Path) -> str:
+    """What a path that is not a regular file is, in words (for the refusal)."""
+    import stat
+
+    try:
+        mode = p.stat().st_mode
+    except OSError:
+        return "not a regular file"
+    for test, what in ((stat.S_ISFIFO, "a named pipe (FIFO)"), (stat.S_ISCHR, "a character device"),
+                       (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return what
+    return "a special file"
 
 
 def _reason(e: OSError) -> str:
@@ -148,6 +179,8 @@ def check_output_file(path, option: str = "--json") -> Path:
     p = Path(path)
     if p.is_dir():
         raise ValueError(f"{option} {str(p)!r} is a folder, not a file")
+    if p.exists() and not p.is_file() and os.path.realpath(p) != os.devnull:  # a FIFO blocks until read
+        raise ValueError(f"{option} {str(p)!r} is {_special_kind(p)}, not a regular file")
     parent = p.parent
     if parent.exists() and not parent.is_dir():
         raise ValueError(f"{option} {str(p)!r}: {str(parent)!r} is a file, not a folder")

@@ -12,7 +12,10 @@ and each function is loaded with ``casadi.external``.  Environment variables ove
 folders: ``PUSHSLIDER_CG_GENERATED`` (the sources), ``PUSHSLIDER_CG_BUILD`` (the cache root;
 the per-model folder is created below it).  Builds are safe when several processes start
 at once: a file lock serialises them and the library is compiled to a temporary name and
-renamed into place, so every process loads a complete library.  Calls go through
+renamed into place, so every process loads a complete library.  Only libraries we built are
+loaded (``trusted_build``): the build folders are created 0700, the folders from the cache
+root down to the library and the library must be yours and writable by you only, and the
+stamp holds the library's sha256 (different bytes: rebuilt, not loaded).  Calls go through
 ``casadi.FunctionBuffer`` on preallocated numpy arrays (about 0.1 us of overhead instead of
 ~25 us for a call with numpy arguments).
 """
@@ -30,6 +33,9 @@ from pathlib import Path
 
 import casadi as ca
 import numpy as np
+
+from . import trusted_build
+from .trusted_build import UnsafeBuildFolder  # noqa: F401 - re-exported: the commands' exit-2 error
 
 LIB_NAME = "pscg_model"
 ENV_GENERATED = "PUSHSLIDER_CG_GENERATED"
@@ -121,7 +127,7 @@ def find_compiler() -> str:
 
 def _make_folder(folder: Path) -> None:
     try:
-        folder.mkdir(parents=True, exist_ok=True)
+        trusted_build.make_private_dirs(folder)  # 0700 whatever the umask
     except OSError as e:
         raise NativeBuildError(f"cannot create the build folder {folder} ({e.strerror}): set {ENV_BUILD} to a "
                                "writable folder") from None
@@ -135,6 +141,7 @@ def build_lock(folder: Path, name: str = ".lock"):
     system without fcntl (Windows) there is no lock: the atomic renames alone keep every
     library complete, only the work may be done twice."""
     _make_folder(folder)
+    check_folder(folder)  # never build into (or wait on) a folder someone else could write
     try:
         fd = os.open(folder / name, os.O_RDWR | os.O_CREAT, 0o644)
     except OSError as e:
@@ -173,6 +180,7 @@ def _compile(gen_dir: Path, lib: Path) -> Path:
         os.unlink(tmp)
         raise NativeBuildError(f"compiling {src} failed ({' '.join(cmd)}):\n{proc.stderr}")
     os.chmod(tmp, 0o755)
+    stamp += f" {trusted_build.file_sha256(tmp)}"  # the library as built: other bytes are rebuilt
     os.replace(tmp, lib)  # atomic: a reader sees the old or the new library, never half of one
     _atomic_write(_stamp_path(lib), stamp + "\n")  # after the library: a current stamp implies a complete library
     return lib
@@ -193,7 +201,25 @@ def library_is_current(gen_dir: Path | None = None, bdir: Path | None = None) ->
     stamp = _stamp_path(lib)
     if not lib.is_file() or not stamp.is_file():
         return False
-    return stamp.read_text().strip() == _expected_stamp(gen_dir)
+    words = stamp.read_text().split()  # model hash, source hash, library sha256
+    return words[:2] == _expected_stamp(gen_dir).split() and len(words) == 3 and \
+        words[2] == trusted_build.file_sha256(lib)
+
+
+def check_folder(path: Path) -> None:
+    """UnsafeBuildFolder unless path (a build folder or library) and every folder from the cache
+    root down to it are yours and writable by you only (trusted_build.check_chain)."""
+    trusted_build.check_chain(path, cache_root())
+
+
+def check_cache() -> None:
+    """check_folder on this model's library (as far as it exists): a command calls it before
+    its work starts, so an unsafe cache is one line and exit 2 up front."""
+    try:
+        target = library_path()
+    except NativeBuildError:  # no generated sources: that error comes when they are needed
+        target = cache_root()
+    check_folder(target)
 
 
 def ensure_library(gen_dir: Path | None = None, bdir: Path | None = None) -> Path:
@@ -201,11 +227,13 @@ def ensure_library(gen_dir: Path | None = None, bdir: Path | None = None) -> Pat
     another process building it at the same time is waited for, not raced)."""
     gen_dir = gen_dir or generated_dir()
     lib = library_path(bdir or build_dir(gen_dir))
+    check_folder(lib)  # before reading anything from the folder
     if library_is_current(gen_dir, lib.parent):
         return lib
     with build_lock(lib.parent):
         if not library_is_current(gen_dir, lib.parent):  # another process may have built it meanwhile
             _compile(gen_dir, lib)
+    check_folder(lib)
     return lib
 
 
@@ -249,6 +277,7 @@ class NativeModel:
     def __init__(self, lib: Path | None = None):
         self.library = Path(lib) if lib else ensure_library()
         self.manifest = manifest()
+        check_folder(self.library)  # (again for a library passed in): nothing is loaded from an unsafe folder
         try:
             self.fn = {name: ca.external(name, str(self.library)) for name in self.manifest["functions"]}
         except RuntimeError as e:

@@ -204,10 +204,10 @@ OSQP_SCALINGS = ("units", "ruiz")
 
 
 def _diag(name: str, values, n: int) -> tuple[float, ...]:
-    try:
-        vals = tuple(float(v) for v in values)
-    except TypeError:
-        raise ValueError(f"{name} must be a list of {n} diagonal weights, got {values!r}") from None
+    """n diagonal weights (finite, >= 0); a string is refused whole, as by ``check_numbers``."""
+    if isinstance(values, (str, bytes, dict)) or not hasattr(values, "__iter__"):
+        raise ValueError(f"{name} must be a list of {n} diagonal weights, got {values!r}")
+    vals = tuple(check_finite(f"{name}[{i}]", v) for i, v in enumerate(values))
     if len(vals) != n:
         raise ValueError(f"{name} must have {n} diagonal weights, got {len(vals)}: {list(vals)}")
     for i, v in enumerate(vals):

@@ -22,16 +22,18 @@ schedule of the MIQP's blocks (27 at [1, 1, N - 2]) as the family set.
 from __future__ import annotations
 
 import ctypes
+import hashlib
 import os
-import shutil
 import tempfile
+import threading
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from . import controller_codegen
-from ..mpc.fom import check_nominal, check_state
+from ..dynamics import native
+from ..mpc.fom import CONCURRENT_USE, check_nominal, check_state
 from ..dynamics.model import NU, NX
 from ..dynamics.params import MPCSettings, SliderParams
 
@@ -83,11 +85,22 @@ def runtime_settings(slider: SliderParams, settings: MPCSettings, n_threads: int
 
 
 def _load_private_copy(lib: Path) -> ctypes.CDLL:
-    """dlopen a private copy (its own OSQP workspaces); the file is unlinked at once."""
-    fd, tmp = tempfile.mkstemp(prefix="pscg_fom_", suffix=".so")
-    os.close(fd)
+    """dlopen a private copy (its own OSQP workspaces); the file is unlinked at once.
+
+    Only a library we built: its folder chain must be trusted (native.check_folder) and the
+    bytes copied must be the ones its build.stamp records; the copy is a 0600 file in the
+    same (0700) folder, so nobody else can swap it before it is loaded."""
+    native.check_folder(lib)
+    data = lib.read_bytes()
+    want = controller_codegen.library_sha256(lib.parent)
+    if want is None or hashlib.sha256(data).hexdigest() != want:
+        raise controller_codegen.ControllerBuildError(
+            f"{lib}: its bytes differ from the sha256 in its build.stamp; not loaded (delete the folder "
+            f"{lib.parent} and it is rebuilt)")
+    fd, tmp = tempfile.mkstemp(prefix=".pscg_fom_", suffix=".so", dir=lib.parent)
     try:
-        shutil.copyfile(lib, tmp)
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
         return ctypes.CDLL(tmp, mode=os.RTLD_LOCAL if hasattr(os, "RTLD_LOCAL") else 0)
     finally:
         os.unlink(tmp)
@@ -111,6 +124,7 @@ class CFOMController:
         self.slider = slider or SliderParams()
         self.settings = settings or MPCSettings()
         self._closed = True
+        self._busy = threading.Lock()  # held by the thread inside control(): concurrent use refused
         if self.settings.p_y_max > 0.5 * self.slider.b:
             raise ValueError(f"mpc.p_y_max ({self.settings.p_y_max} m) lies beyond the face: it must be "
                              f"<= b/2 = {0.5 * self.slider.b} m")
@@ -186,7 +200,18 @@ class CFOMController:
         return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
     def control(self, x0, Xs, Us) -> CControlResult:
-        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
+        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N).
+
+        RuntimeError when another thread is inside control() of this controller (the C struct
+        and the argument buffers are one tick's state): one controller per thread."""
+        if not self._busy.acquire(blocking=False):
+            raise RuntimeError(CONCURRENT_USE.format(type(self).__name__))
+        try:
+            return self._control(x0, Xs, Us)
+        finally:
+            self._busy.release()
+
+    def _control(self, x0, Xs, Us) -> CControlResult:
         N = self.N
         self._require_open()
         x0 = check_state("x0 (measured state)", x0)

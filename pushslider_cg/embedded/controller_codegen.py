@@ -43,7 +43,7 @@ import osqp
 import scipy.sparse as sp
 from scipy.sparse.csgraph import reverse_cuthill_mckee
 
-from ..dynamics import native
+from ..dynamics import native, trusted_build
 from ..mpc import qp
 from ..mpc.families import paper_families, schedule_label
 from ..mpc.fom import FOMController, osqp_options
@@ -57,6 +57,7 @@ HAND_WRITTEN = ("pscg_fom.h", "pscg_fom_internal.h", "pscg_fom.c", "pscg_fom_ben
                 "pscg_fom_harness.c")
 MODEL_FILES = ("pscg.h", "pscg_model.h", "pscg_model.c")
 LIBRARY = "libpscg_fom.so"
+STAMP_SHA = "library_sha256"  # build.stamp: the generation key and the library's sha256 as built
 HARNESS = "pscg_fom_harness"
 TERMS = 3  # terms per bound gather (qp.py: _Builder(z, 3))
 OSQP_INFTY = 1e30  # OSQP's infinity (the Python interface clips l, u to it)
@@ -550,7 +551,8 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
         if not same:
             raise ControllerBuildError(f"{k}: the gather tables depend on a run-time setting")
 
-    out.parent.mkdir(parents=True, exist_ok=True)
+    trusted_build.make_private_dirs(out.parent)  # 0700 (the controller folder itself: mkdtemp's 0700)
+    native.check_folder(out.parent)
     tmp = Path(tempfile.mkdtemp(prefix=".controller-", dir=out.parent))
     try:
         osqp_dir = tmp / "osqp"
@@ -591,7 +593,7 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
         (tmp / "controller.json").write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
         if out.exists():
             shutil.rmtree(out)
-        out.parent.mkdir(parents=True, exist_ok=True)
+        trusted_build.make_private_dirs(out.parent)
         os.replace(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -620,7 +622,7 @@ def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = Tr
     out = Path(out_dir or default_dir())
     cc = cc or native.find_compiler()
     objdir = out / "obj"
-    objdir.mkdir(exist_ok=True)
+    trusted_build.make_private_dirs(objdir)
     osqp_src = sorted((out / "osqp" / "src").glob("*.c")) + sorted((out / "osqp").glob("pscg_fom_f*_workspace.c"))
     own = [out / n for n in ("pscg_model.c", "pscg_fom.c", "pscg_fom_tables.c", "pscg_fom_bench.c")]
     cflags = [*OPT, *PTHREAD, "-fPIC", "-fvisibility=hidden", "-DPSCG_FOM_SHARED", EXPORT_MODEL]
@@ -639,6 +641,7 @@ def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = Tr
     lib = out / LIBRARY
     tmp = out / (LIBRARY + ".tmp")
     _run([cc, "-shared", *OPT, *PTHREAD, *map(str, objs), "-o", str(tmp), "-lm"], out)
+    lib_sha = trusted_build.file_sha256(tmp)  # the library as built: other bytes are rebuilt, not loaded
     os.replace(tmp, lib)
     paths = {"library": lib}
     if harness:
@@ -646,7 +649,7 @@ def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = Tr
         _run([cc, *STRICT, *OPT, "-g", *PTHREAD, *INCLUDES, "pscg_fom_harness.c", *map(str, objs), "-o", str(exe),
               "-lm"], out)
         paths["harness"] = exe
-    (out / "build.stamp").write_text(json.dumps(generation_key_of(out), sort_keys=True))
+    (out / "build.stamp").write_text(json.dumps({**generation_key_of(out), STAMP_SHA: lib_sha}, sort_keys=True))
     return paths
 
 
@@ -664,8 +667,19 @@ def is_current(out: Path, settings: MPCSettings, families: dict, polish_margin: 
     stamp = out / "build.stamp"
     if not stamp.exists() or not (out / LIBRARY).exists() or not (out / HARNESS).exists():
         return False
+    native.check_folder(out / LIBRARY)  # before reading anything from the folder
     want = json.loads(json.dumps(generation_key(settings, families, polish_margin), sort_keys=True))
-    return json.loads(stamp.read_text()) == want
+    have = json.loads(stamp.read_text())
+    lib_sha = have.pop(STAMP_SHA, None)
+    return have == want and lib_sha == trusted_build.file_sha256(out / LIBRARY)
+
+
+def library_sha256(out: Path) -> str | None:
+    """The sha256 of out's library as built (its build.stamp), None without one."""
+    try:
+        return json.loads((out / "build.stamp").read_text()).get(STAMP_SHA)
+    except (OSError, ValueError):
+        return None
 
 
 def ensure(slider: SliderParams | None = None, settings: MPCSettings | None = None, families: dict | None = None,

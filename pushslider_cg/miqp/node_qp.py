@@ -12,6 +12,7 @@ import scipy.sparse as sp
 from ..dynamics.model import MODE_CONE_ROWS, MODES, NMODES, NU, NX
 from ..dynamics.params import MPCSettings
 from ..mpc.qp import INPUT_UNITS, LENGTH_UNIT, STATE_UNITS, VELOCITY_UNIT, HorizonData, _Builder, cost_matrix, iu, ix
+from ..mpc.solvers.osqp_backend import interrupted
 
 
 OSQP_EPS = 1e-4  # eps_abs = eps_rel of the first solve of every QP (bounds are certified at any accuracy)
@@ -362,6 +363,8 @@ class ScaledOSQP:
         """Solve; col_lo / col_hi: the column box (original units), finite.  The bound comes
         from whatever multiplier OSQP ends with (valid for any y), also at max_iter."""
         res = self.solver.solve(raise_error=False)
+        while interrupted(res.info.status_val):  # Ctrl-C: KeyboardInterrupt (or solved again in a
+            res = self.solver.solve(raise_error=False)  # process that ignores it); never used
         st = int(res.info.status_val)
         lo, hi = col_lo / self.cf, col_hi / self.cf
         it = int(res.info.iter)

@@ -6,6 +6,7 @@ every family fails the controller falls back to a safe input and says so.
 """
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -61,6 +62,8 @@ def check_nominal(Xs, Us, N: int) -> tuple[np.ndarray, np.ndarray]:
     return Xs, Us
 
 
+CONCURRENT_USE = "{}.control called from two threads at once: use one controller per thread"
+
 FIRST_STEP_INFEASIBLE = QPResult(False, "primal infeasible (first step, not solved)", None, float("nan"), 0, 0.0)
 
 
@@ -98,7 +101,8 @@ class FOMController:
     family fails, it falls back (the previous plan's next input, else v_n = v_n_min
     straight on) and says so in ``ControlResult.fallback``; ``fallbacks`` and
     ``family_failures`` count them.  ValueError on a state or nominal of the wrong shape or
-    with non-finite values.  Not thread-safe; one instance per control loop.
+    with non-finite values.  One instance per control loop: a call of ``control`` while another
+    thread is inside it raises RuntimeError (never a wrong input).
     """
 
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
@@ -126,8 +130,18 @@ class FOMController:
         self._plan_step = 0
         self.fallbacks = 0
         self.family_failures = {k: 0 for k in self.families}
+        self._busy = threading.Lock()  # held by the thread inside control(): concurrent use refused
 
     # ------------------------------------------------------------------
+    def set_model(self, slider: SliderParams) -> None:
+        """Linearise about ``slider`` from the next tick on: the same face (a, b), another c or mu_p
+        (an online estimate, ``adaptation.AdaptiveController``); the QP patterns do not change."""
+        if (slider.a, slider.b) != (self.slider.a, self.slider.b):
+            raise ValueError(f"set_model keeps the face: a, b = {self.slider.a}, {self.slider.b}, "
+                             f"got {slider.a}, {slider.b}")
+        self.slider = slider
+        self.data.set_slider(slider)
+
     def prepare(self, x0, Xs, Us) -> None:
         """Fill every family's QP numbers for this tick (linearisation + gathers)."""
         self.data.fill(x0, Xs, Us)
@@ -155,7 +169,18 @@ class FOMController:
         return r
 
     def control(self, x0, Xs, Us) -> ControlResult:
-        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
+        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N).
+
+        RuntimeError when another thread is inside control() of this controller (its buffers
+        and solvers are one tick's state): one controller per thread."""
+        if not self._busy.acquire(blocking=False):
+            raise RuntimeError(CONCURRENT_USE.format(type(self).__name__))
+        try:
+            return self._control(x0, Xs, Us)
+        finally:
+            self._busy.release()
+
+    def _control(self, x0, Xs, Us) -> ControlResult:
         N = self.settings.N
         x0 = check_state("x0 (measured state)", x0)
         Xs, Us = check_nominal(Xs, Us, N)

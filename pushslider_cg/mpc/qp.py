@@ -27,6 +27,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from ..dynamics import native
+from ..dynamics.angles import state_near
 from ..dynamics.model import MODE_CONE_ROWS, MODES, NCONE, NMODES, NU, NX
 from ..dynamics.params import MPCSettings, SliderParams
 
@@ -67,6 +68,10 @@ class HorizonData:
         self._X = self._lin.arg_mat[0]
         self._U = self._lin.arg_mat[1]
 
+    def set_slider(self, slider: SliderParams) -> None:
+        """The model's slider from the next ``fill`` on (its c, mu_p, a: e.g. an estimated c)."""
+        self._lin.args[2][:] = slider.vector()
+
     def block(self, name: str) -> np.ndarray:
         """A view of one named block of the buffer."""
         return self.buf[self._slices[name]]
@@ -93,8 +98,12 @@ class HorizonData:
     def fill(self, x0: np.ndarray, Xs: np.ndarray, Us: np.ndarray) -> None:
         """Evaluate the linearisation (at x0 for n = 0, the nominal after) and the offsets.
 
-        Xs: nominal states, shape (4, N+1); Us: nominal inputs, shape (2, N).
+        Xs: nominal states, shape (4, N+1); Us: nominal inputs, shape (2, N).  The measured
+        heading x0[2] is first moved by whole turns to the branch nearest the nominal's Xs[2, 0]
+        (angles.nearest_branch): x_bar_0 is the error on the circle, whatever branch the sensor
+        reports and however many turns the nominal has made.
         """
+        x0 = state_near(x0, Xs[2, 0])
         self._X[:, 0] = x0
         self._X[:, 1:] = Xs[:, 1:self.N]
         self._U[:] = Us

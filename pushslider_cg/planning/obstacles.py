@@ -3,7 +3,10 @@
 The footprint is the slider's a x b rectangle at its pose; an obstacle is a circle
 [x, y, r] (m).  ``clearance`` is the signed distance between them (negative when they
 overlap): the distance from the circle's centre to the rectangle, in the body frame,
-minus r.  A route is clear when the clearance stays at least ``margin`` at every sample.
+minus r.  One rule for plans and runs: a route is clear when the clearance stays at least
+``margin`` (>= 0) at every sample (``is_clear``), and a run collides when the clearance falls
+below zero, the footprint overlapping the circle (``is_collision``); touching (clearance 0)
+is clear at margin 0 and no collision.
 
 For goals (targets, poses) ``plan_clear_route`` plans the Dubins route of ``planner``
 through the goals, and where it comes within the margin inserts a via point (a point goal
@@ -30,6 +33,17 @@ MAX_DETOURS = 4  # via points inserted at most
 RING_ANGLES = 16  # candidate via points per ring
 RING_GAPS = (0.01, 0.04, 0.08, 0.14)  # m: rings of via points this far beyond the footprint's reach
 CHECK_DT = 0.05  # s: the clearance of a planned route is checked this often (and at every sample)
+
+
+def is_clear(c, margin: float = 0.0):
+    """Whether clearance(s) ``c`` (m) keep the margin: the rule of every planned route."""
+    return np.asarray(c) >= margin
+
+
+def is_collision(c):
+    """Whether clearance(s) ``c`` (m) are a collision (an overlap): the rule of every run;
+    ``not is_collision(c)`` is ``is_clear(c, 0)``."""
+    return ~is_clear(c, 0.0)
 
 
 def check_obstacles(obstacles, margin, name: str = "scenario.obstacles") -> tuple[tuple, float]:
@@ -89,7 +103,7 @@ def cover_circles(slider) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 def check_start(x0, obstacles, margin: float, a: float, b: float, what: str = "the start x0") -> None:
     """ValueError when the footprint at x0 overlaps an obstacle (or lies within the margin)."""
     c, i, _ = min_clearance(np.asarray(x0, float)[:3, None], obstacles, a, b)
-    if c < margin:
+    if not is_clear(c, margin):
         o = obstacles[i]
         where = "overlaps" if c < 0 else f"lies within the margin {margin * 1e3:g} mm of"
         raise ValueError(f"scenario.obstacles[{i}] {list(o)} {where} the slider at {what} "
@@ -104,7 +118,7 @@ def clearance_summary(xs: np.ndarray, sc, plan=None) -> dict:
     a, b = sc._slider.a, sc._slider.b
     c, i, k = min_clearance(xs.T, sc.obstacles, a, b)
     out = {"obstacles": [list(o) for o in sc.obstacles], "margin_m": sc.margin, "min_clearance_m": c,
-           "min_clearance_obstacle": i, "collided": bool(c <= 0.0)}
+           "min_clearance_obstacle": i, "collided": bool(is_collision(c))}
     if plan is not None:
         out["planned_min_clearance_m"] = min_clearance(plan.Xs, sc.obstacles, a, b)[0]
     return out
@@ -127,7 +141,7 @@ def _violation(plan, obstacles, margin, a, b):
     tau = np.union1d(plan.t, np.arange(0.0, plan.t[-1], CHECK_DT))
     c = clearance(plan.state_at(tau), obstacles, a, b)
     short = np.maximum(margin - c, 0.0).max(axis=0)
-    bad = np.nonzero(short > 0)[0]
+    bad = np.nonzero(~is_clear(c, margin).all(axis=0))[0]
     if bad.size == 0:
         return 0.0, None
     k = int(bad[0])

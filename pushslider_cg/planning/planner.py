@@ -19,7 +19,8 @@ for the slider's centre is a goal for P, and the shortest path is a Dubins word
 (LSL, RSR, LSR, RSL, RLR, LRL), which handles goals behind the slider and inside its
 turning circle.  Point goals leave the heading free: headings are sampled at each goal
 and dynamic programming over the goal sequence picks the shortest total path.  The
-last goal is approached along a straight of ``approach_length`` so that the feedback
+last goal is approached along a straight of ``approach_length`` (shortened where it does not
+fit: a near or repeated last goal is no reason for a loop) so that the feedback
 settles before the slider stops there (the pusher comes to rest: u* = 0 afterwards).
 
 Sampling at the control period h keeps the input constant over each step (the
@@ -38,6 +39,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..dynamics.angles import wrap
 from ..dynamics.model import NU, NX
 from ..dynamics.params import MPCSettings, SliderParams, check_finite, check_positive
 
@@ -354,9 +356,11 @@ def plan_path(start, goals, slider: SliderParams | None = None, mpc: MPCSettings
     start = np.asarray(start, float).reshape(-1)
     if start.shape != (NX,) or not np.all(np.isfinite(start)):
         raise ValueError(f"start state must be 4 finite numbers [x, y, theta, p_y], got {start.tolist()}")
+    start = start.copy()
+    start[2] = wrap(start[2])  # a heading of 2 pi + 0.1 plans like 0.1 (the plan starts in (-pi, pi])
     goals = check_goals(goals)
     prim = primitives(slider, settings, mpc, model)
-    segments, headings, goal_times = _shortest_route(start, goals, prim, settings)
+    segments, headings, goal_times = _route_with_run_in(start, goals, prim, settings)
     plan = _sample(start, segments, prim, mpc.h, mpc.N + 1 if rest_steps is None else rest_steps)
     plan.headings, plan.goal_times = headings, goal_times
     plan.plan_time_s = time.perf_counter() - t0
@@ -369,11 +373,32 @@ def _candidate_headings(goal: Goal, n: int) -> np.ndarray:
     return np.arange(n) * (TWO_PI / n)
 
 
-def _shortest_route(start, goals, prim: Primitives, settings: PlannerSettings):
-    """Segments (kind, length, duration) of the shortest Dubins route of P through the goals,
-    by dynamic programming over the candidate headings at each goal."""
-    r, r_x = prim.radius, prim.r_x
+RUN_IN_FRACTIONS = (1.0, 0.5)  # of approach_length, tried in turn until one fits (each one more DP)
+
+
+def _route_with_run_in(start, goals, prim: Primitives, settings: PlannerSettings):
+    """The shortest route through the goals with the longest straight run-in to the last goal,
+    up to ``approach_length``, that fits: a run-in fits when the route with it is at most its
+    own length longer than the route without one.  A last goal nearer than the run-in (29 mm
+    straight ahead), or the same point as the goal before it, would otherwise need a loop to
+    line the run-in up; there the run-in is shortened (to none at all for a repeated goal)."""
     app = settings.approach_length
+    if app <= 0:
+        return _shortest_route(start, goals, prim, settings, 0.0)
+    direct = _shortest_route(start, goals, prim, settings, 0.0)
+    base = sum(L for _, L, _ in direct[0])
+    for frac in RUN_IN_FRACTIONS:
+        route = _shortest_route(start, goals, prim, settings, frac * app)
+        if sum(L for _, L, _ in route[0]) <= base + frac * app + 1e-9:
+            return route
+    return direct
+
+
+def _shortest_route(start, goals, prim: Primitives, settings: PlannerSettings, app: float):
+    """Segments (kind, length, duration) of the shortest Dubins route of P through the goals
+    ending with a straight run-in of ``app`` (m) to the last, by dynamic programming over the
+    candidate headings at each goal."""
+    r, r_x = prim.radius, prim.r_x
     # nodes of each stage: P poses (3, n_k) at the goals; the last goal's approach point too
     stages = []
     for i, g in enumerate(goals):

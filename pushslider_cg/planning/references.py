@@ -80,6 +80,17 @@ class Reference:
     def arc_length(self, tau) -> np.ndarray:
         return np.interp(np.atleast_1d(np.asarray(tau, float)), self.t, self.s)
 
+    def until(self, t_end: float) -> "Reference":
+        """The reference up to time ``t_end`` (s; it starts at 0), ending at its point then:
+        itself when it ends before (what a run that lasts less than the reference uses)."""
+        if t_end >= self.t[-1] - 1e-12:
+            return self
+        keep = self.t < t_end - 1e-12
+        t = np.append(self.t[keep], t_end)
+        xy = np.column_stack([self.xy[:, keep], self.position(t_end)])
+        theta = None if self.theta is None else np.append(self.theta[keep], self.heading(t_end))
+        return Reference(self.kind, t, xy, theta)
+
     def tangent_heading(self, tau: float) -> float:
         """Direction of travel of the reference at tau (the first move after it), rad."""
         i = int(np.clip(np.searchsorted(self.t, tau, side="right") - 1, 0, len(self.t) - 2))

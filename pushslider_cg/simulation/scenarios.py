@@ -22,7 +22,7 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..dynamics.params import check_finite, check_numbers, check_positive
-from ..planning.planner import PlannerSettings, check_goals, plan_path
+from ..planning.planner import PlannerSettings, check_goals, plan_path, primitives
 from ..planning.tracking import PathTracker
 from ..user_input import check_choice, check_known
 from ..planning.obstacles import check_obstacles, plan_clear_route
@@ -174,13 +174,15 @@ class _GoalScenario(_ConfiguredStart):
         except ValueError as e:
             raise ValueError(str(e).replace("planner.", "scenario.", 1)) from None
         self.obstacles, self.margin = check_obstacles(self.obstacles, self.margin)  # obstacles.py
-        self._slider, self._mpc = None, None
+        self._slider, self._mpc, self._model_now = None, None, None
         self.reset()
 
     # ---- set-up -------------------------------------------------------
-    def attach(self, slider, mpc) -> None:
-        """The controller's model and MPC settings, which the planner must respect."""
-        self._slider, self._mpc = slider, mpc
+    def attach(self, slider, mpc, model_now=None) -> None:
+        """The controller's model and MPC settings, which the planner must respect; ``model_now``
+        (optional) returns the controller's model as it adapts (``adaptation.AdaptiveController``):
+        replans use it, and a change of its c by more than MODEL_REPLAN_C is a reason to replan."""
+        self._slider, self._mpc, self._model_now = slider, mpc, model_now
 
     def reset(self):
         self.current = 0
@@ -262,7 +264,8 @@ class _GoalScenario(_ConfiguredStart):
         e = self._check_goals(t, x)
         if e:
             events.append(e)
-        if self.perturbed_at is None and any(self.perturbation) and t >= self.perturb_at_s - 1e-12:
+        asked = any(self.perturbation) or self.perturb_at_s > 0  # simulate.perturbation_requested
+        if self.perturbed_at is None and asked and t >= self.perturb_at_s - 1e-12:
             self.perturbed_at = t
             x = x + self.delta()
             events.append(f"perturbation {list(self.perturbation)} at t = {t:.2f} s")
@@ -312,24 +315,42 @@ class _GoalScenario(_ConfiguredStart):
         if (self._now - t_old >= STALL_S - 1e-9 and self.tracker.tau - tau_old < 0.1 * STALL_S
                 and not self.tracker.at_end):
             return f"stalled ({(self.tracker.tau - tau_old) * 1e3:.0f} ms of nominal in {STALL_S:g} s)"
+        if self._model_now is not None:  # the plan's turns must stay inside the adapted model's cone
+            use = self._cone_use(self._model_now())
+            if use > MAX_CONE_USE:
+                now = self._model_now()
+                return (f"the plan's turns use {use:.0%} of the adapted motion cone (c {now.c * 1e3:.1f} mm, "
+                        f"mu_p {now.mu_p:.3f})")
         times = self.plan.goal_times
         k = self.current - self._plan_first_goal  # the current goal's index within this plan
         if 0 <= k < len(times) - 1 and self.tracker.tau > times[k] + 1.0:
             return f"goal {self.current + 1} passed without reaching it"
         return None
 
+    def _cone_use(self, model) -> float:
+        """The plan's sharpest turn as a fraction of ``model``'s motion cone (at p_y = 0); computed
+        again only when the model has moved by more than 1 % since the last time."""
+        key = (round(math.log(model.c), 2), round(math.log(model.mu_p), 2))
+        if self._cone_key != key:
+            turn = abs(primitives(self._plan_slider, self.planner_settings, self._mpc).u["L"][1])
+            gamma_now = primitives(model, self.planner_settings, self._mpc).gamma_t
+            self._cone_key, self._cone_value = key, turn / (gamma_now * self.planner_settings.speed)
+        return self._cone_value
+
     def _replan(self, t, x, why: str) -> None:
         remaining = self.goals[self.current:]
+        self._plan_slider = self._slider if self._model_now is None else self._model_now()
+        self._cone_key = None
         # a replan runs inside a control tick with the same heading search as the first plan:
         # a search every 30 deg instead of 10 made the paper targets' route 39 % longer and
         # saved little (the bench_planner command measures both)
         if self.obstacles:  # Dubins route with detours around the obstacles (obstacles.py)
-            plan = plan_clear_route(x, remaining, self._slider, self._mpc, self.planner_settings, self.obstacles,
+            plan = plan_clear_route(x, remaining, self._plan_slider, self._mpc, self.planner_settings, self.obstacles,
                                     self.margin, strict=self.plan is None)  # in a run: never raises
             if not plan.clear:
                 why += "; no route clear of the obstacles found: the least-violating one"
         else:
-            plan = plan_path(x, remaining, self._slider, self._mpc, self.planner_settings)
+            plan = plan_path(x, remaining, self._plan_slider, self._mpc, self.planner_settings)
         self._plan_first_goal = self.current
         self.plan, self.tracker = plan, PathTracker(plan)
         self._progress = deque()  # (t, tau) over the last STALL_S, for the stall test
@@ -347,6 +368,10 @@ class _GoalScenario(_ConfiguredStart):
 
 REFERENCES = ("path", "paper")
 STALL_S = 0.6  # s without progress along the nominal that count as stalled
+# Replan when the plan's turns use more than this of the adapted model's motion cone (a corner-supported
+# box's cone is ~0.7 of the uniform one: the default plan's 0.6 then uses 0.86 of it, which tracks; with
+# mu_p 30 % low too, it uses 1.2 and cannot)
+MAX_CONE_USE = 1.0
 
 
 @dataclass(eq=False)

@@ -7,6 +7,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..dynamics.angles import angle_diff
 from .plant import Plant
 
 
@@ -49,6 +50,8 @@ class RunLog:
     contact_lost: bool = False
     stop_code: str = "duration"
     disturbance: dict | None = None  # settings and the pushes applied, when disturbances are on
+    plant_s: list = field(default_factory=list)  # wall time of each plant.step (the simulator, apart from the tick)
+    plant: str = ""  # which plant ran (PlantSettings.label), set by the caller
 
     def array(self, attr: str) -> np.ndarray:
         return np.array([getattr(k, attr) for k in self.ticks])
@@ -118,7 +121,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
     if disturbance is not None and getattr(disturbance, "active", True):
         dist = disturbance.start(h, scenario.duration)
     if hasattr(scenario, "attach"):  # a planned reference must respect the controller's model
-        scenario.attach(getattr(controller, "slider", None), controller.settings)
+        scenario.attach(getattr(controller, "slider", None), controller.settings, getattr(controller, "model_now", None))
     scenario.reset()
     x = scenario.initial_state()
     if hasattr(scenario, "prepare"):
@@ -154,7 +157,9 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
             log.stop("input_non_finite", f"controller returned a non-finite input: {u_cmd.tolist()}", t)
             break
         u = u_cmd if dist is None else dist.actuate(u_cmd)
+        t_plant = time.perf_counter()
         step = plant.step(x, u, h, substeps)
+        log.plant_s.append(time.perf_counter() - t_plant)
         log.ticks.append(Tick(t, x.copy(), u.copy(), res.family or "fallback", step.mode, tick_s,
                               res.costs, res.fallback,
                               None if dist is None else np.array(x_meas, float),
@@ -224,6 +229,7 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M
         "stop_reason": log.stop_reason, "stop_code": log.stop_code, "contact_lost": log.contact_lost,
         "ticks": len(log.ticks), "time_s": float(log.final_t),
         "tick_ms": _percentiles(log.array("tick_s")),
+        "plant_step_ms": _percentiles(np.asarray(log.plant_s)),  # the simulator's time per period, apart from the tick
         "family_counts": _counts(k.family for k in log.ticks),
         "plant_mode_counts": _counts(k.plant_mode for k in log.ticks),
         "fallbacks": sum(1 for k in log.ticks if k.fallback),
@@ -235,11 +241,12 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M
     if scenario.name == "line":
         ref = scenario.reference(log.final_t)
         err = log.final_state - ref
+        err[2] = angle_diff(log.final_state[2], ref[2])  # on the circle: 360 deg is no error
         s["final_error"] = {"x": float(err[0]), "y": float(err[1]), "theta_deg": math.degrees(err[2])}
         settle = None
         if scenario.perturbed_at is not None and ts[-1] > scenario.perturbed_at:
             after = ts > scenario.perturbed_at
-            ok = (np.abs(xs[:, 1]) < settle_y) & (np.abs(np.degrees(xs[:, 2])) < settle_theta_deg)
+            ok = (np.abs(xs[:, 1]) < settle_y) & (np.abs(np.degrees(angle_diff(xs[:, 2], ref[2]))) < settle_theta_deg)
             idx = np.where(after)[0]
             # first index after the perturbation from which ok holds to the end
             bad = idx[~ok[idx]]
@@ -247,6 +254,7 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M
             if first < len(ts) and after[first] and ok[first:].all():
                 settle = float(ts[first] - scenario.perturbed_at)
         s["perturbed_at_s"] = scenario.perturbed_at
+        s["perturbation_applied"] = scenario.perturbed_at is not None
         s["settle_time_s"] = settle
         unmet = []
         if scenario.perturbed_at is None:
@@ -272,6 +280,41 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M
     else:
         s.update(goal_summary(log, scenario))
     return s
+
+
+def perturbation_requested(scenario) -> bool:
+    """Whether the configuration of a targets / poses / track scenario asks for its scripted
+    perturbation: a non-zero jump, or a time ``perturb_at_s`` > 0 set for it."""
+    return bool(any(scenario.perturbation)) or scenario.perturb_at_s > 0
+
+
+def perturbation_part(log: RunLog, scenario) -> tuple[dict, list]:
+    """The summary's perturbation fields (``perturbation_applied`` among them) and, when the
+    perturbation asked for never happened, the unmet part of the success rule."""
+    requested, applied = perturbation_requested(scenario), scenario.perturbed_at is not None
+    unmet = []
+    if requested and not applied:
+        unmet.append(f"the perturbation asked for at perturb_at_s = {scenario.perturb_at_s:g} s was never applied "
+                     f"(the run ended at t = {log.final_t:.2f} s)")
+    return {"perturbation_requested": requested, "perturbation_applied": applied,
+            "perturbed_at_s": scenario.perturbed_at}, unmet
+
+
+def _plan_finish(scenario, t_end: float) -> str:
+    """``; its plan reaches the last goal at t = 109.6 s`` when the last plan ends after t_end."""
+    if not getattr(scenario, "plans", None):
+        return ""
+    t0, plan = scenario.plans[-1]
+    finish = t0 + plan.t_end
+    return f"; its plan reaches the last goal at t = {finish:.1f} s" if finish > t_end + 1e-9 else ""
+
+
+def goal_success_rule(scenario) -> str:
+    tol = f"{scenario.tolerance * 1e3:g} mm" + (
+        f" and {scenario.angle_tolerance_deg:g} deg" if scenario.name == "poses" else "")
+    return (f"every goal reached in order within {tol} (the last at rest), the contact stayed on the face, "
+            f"no obstacle was hit" + (", the perturbation asked for was applied" if perturbation_requested(scenario)
+                                      else ""))
 
 
 def goal_summary(log: RunLog, scenario) -> dict:
@@ -314,7 +357,20 @@ def goal_summary(log: RunLog, scenario) -> dict:
         xs = np.array([k.x for k in log.ticks] + [log.final_state]).reshape(-1, 4)
         out.update(clearance_summary(xs[np.all(np.isfinite(xs[:, :3]), axis=1)], scenario,
                                      scenario.plans[0][1] if scenario.plans else None))
-    out["success"] = bool(not log.contact_lost and n_done == len(goals) and not out.get("collided"))
+    pert, unmet = perturbation_part(log, scenario)
+    out.update(pert)
+    if n_done < len(goals):
+        missed = rows[n_done]["goal"]
+        unmet.insert(0, f"goal {n_done + 1} ({', '.join(f'{v:g}' for v in missed)}) not reached: {n_done} / "
+                        f"{len(goals)} goals by the end at t = {log.final_t:.2f} s ({log.stop_reason})"
+                        + _plan_finish(scenario, log.final_t))
+    if log.contact_lost:
+        unmet.append("the contact left the face")
+    if out.get("collided"):
+        unmet.append(f"an obstacle was hit (clearance {out['min_clearance_m'] * 1e3:.1f} mm)")
+    out["success_rule"] = goal_success_rule(scenario)
+    out["success_unmet"] = unmet
+    out["success"] = not unmet
     return out
 
 

@@ -34,6 +34,9 @@ from ..dynamics.params import check_finite, check_numbers, check_positive
 SETTLE_S = 2.0  # the errors are judged after this long (the start of the reference)
 REST_S = 1.0  # the run lasts the reference and this long at rest at its end
 LAG_WINDOW_S = 3.0  # the time lag is searched within +- this of the clock
+# A run plans the reference it can use (its duration and one horizon), and at most this many
+# control periods of it (IPOPT takes ~1.6 ms per period: 12,000 are ~20 s before the run starts)
+MAX_PLAN_STEPS = 12_000
 TRACK_KEYS = ("reference", "size", "speed", "path", "laps", "duration", "tolerance", "turn_fraction", "x0",
               "perturbation", "perturb_at_s", "obstacles", "margin")
 
@@ -79,6 +82,10 @@ class TrackScenario:
             if self.path is not None:
                 raise ValueError(f"scenario.path applies to reference = \"file\" only, not {self.reference!r}")
             self.ref = refs.analytic_reference(self.reference, self.size, self.speed, self.laps)
+        if self.ref.duration <= SETTLE_S:  # nothing of it would be judged (the errors count after SETTLE_S)
+            raise ValueError(f"scenario.reference lasts {self.ref.duration:.2f} s ({self.ref.length:.3f} m at "
+                             f"{self.speed:g} m/s): the errors are judged after the first {SETTLE_S:g} s, so it must "
+                             f"last longer (a longer path or a lower scenario.speed)")
         # the run's length: the reference and REST_S at rest at its end, unless set
         self.duration = self.ref.duration + REST_S if self.duration is None else \
             check_positive("scenario.duration", self.duration)
@@ -102,12 +109,24 @@ class TrackScenario:
         if not mpc.v_n_min <= self.speed <= 0.9 * mpc.v_n_max:
             raise ValueError(f"scenario.speed ({self.speed} m/s) must lie within [mpc.v_n_min, 0.9 mpc.v_n_max] = "
                              f"[{mpc.v_n_min}, {0.9 * mpc.v_n_max:g}] m/s (the feedback needs room above it)")
+        span = self.planned_span_s(mpc)
+        steps = int(math.ceil(span / mpc.h - 1e-9))
+        if steps > MAX_PLAN_STEPS:
+            raise ValueError(f"the run would plan {span:.6g} s of the reference ({steps:,} periods of {mpc.h:g} s; "
+                             f"the reference lasts {self.ref.duration:.6g} s at scenario.speed = {self.speed:g} m/s), "
+                             f"more than the {MAX_PLAN_STEPS:,} periods planned at most before a run: set "
+                             f"scenario.duration to run a part of it, or a higher speed")
         if self.obstacles:
             check_start(self.initial_state_guess(), self.obstacles, 0.0, plant.a, plant.b,
                         "the start" + (" x0" if self.x0 is not None else " of the reference"))
 
-    def attach(self, slider, mpc) -> None:
+    def attach(self, slider, mpc, model_now=None) -> None:  # model_now: the reference is planned before the run
         self._slider, self._mpc = slider, mpc
+
+    def planned_span_s(self, mpc) -> float:
+        """How much of the reference a run plans (s): what it can use, its duration and one
+        horizon beyond, and never more than the reference."""
+        return min(self.ref.duration, self.duration + mpc.N * mpc.h)
 
     def reset(self):
         self.perturbed_at = None
@@ -130,15 +149,16 @@ class TrackScenario:
         from ..dynamics.params import MPCSettings, SliderParams
 
         slider, mpc = self._slider or SliderParams(), self._mpc or MPCSettings(v_t_max=0.3)
+        span = self.planned_span_s(mpc)
         key = (self.reference, None if self.size is None else str(self.size), self.speed, self.path, self.laps,
                self.turn_fraction, self.x0, self.obstacles, self.margin, slider, mpc.h, mpc.N, mpc.v_n_min,
-               mpc.v_n_max, mpc.v_t_max)
+               mpc.v_n_max, mpc.v_t_max, span)
         if self.reference == "file":
             key += (self.ref.t.tobytes(), self.ref.xy.tobytes())
         if key not in _PLANS:
             x0 = None if self.x0 is None else self.initial_state_guess()
-            _PLANS[key] = refs.feasible_plan(self.ref, slider, mpc, self.turn_fraction, x0, self.obstacles,
-                                             self.margin)
+            _PLANS[key] = refs.feasible_plan(self.ref.until(span), slider, mpc, self.turn_fraction, x0,
+                                             self.obstacles, self.margin)
             if len(_PLANS) > 16:
                 _PLANS.pop(next(iter(_PLANS)))
         self.feasible = _PLANS[key]
@@ -152,8 +172,10 @@ class TrackScenario:
     def notes(self) -> list[str]:
         """What the run says before it starts: the plan, and where it had to leave the reference."""
         fr = self.plan_now()
-        out = [f"track: {self.reference} reference, {self.ref.length:.3f} m in {self.ref.duration:.2f} s; feasible "
-               f"nominal in {fr.solve_s * 1e3:.0f} ms (IPOPT {fr.iterations} iterations), within "
+        span = self.planned_span_s(self._mpc) if self._mpc is not None else self.ref.duration
+        part = "" if span >= self.ref.duration else f" (planned: its first {span:.2f} s, what the run uses)"
+        out = [f"track: {self.reference} reference, {self.ref.length:.3f} m in {self.ref.duration:.2f} s{part}; "
+               f"feasible nominal in {fr.solve_s * 1e3:.0f} ms (IPOPT {fr.iterations} iterations), within "
                f"{fr.max_deviation_m * 1e3:.2f} mm of the reference"]
         if fr.deviations:
             out.append(f"the reference is not feasible everywhere: the plan deviates from it by more than "
@@ -180,7 +202,8 @@ class TrackScenario:
         return d
 
     def before_tick(self, t: float, x: np.ndarray):
-        if self.perturbed_at is None and any(self.perturbation) and t >= self.perturb_at_s - 1e-12:
+        asked = any(self.perturbation) or self.perturb_at_s > 0  # simulate.perturbation_requested
+        if self.perturbed_at is None and asked and t >= self.perturb_at_s - 1e-12:
             self.perturbed_at = t
             return x + self.delta(), f"perturbation {list(self.perturbation)} at t = {t:.2f} s"
         return x, None
@@ -248,7 +271,13 @@ def track_summary(log, sc) -> dict:
         unmet.append(f"the run stopped early ({log.stop_reason})")
     if out.get("collided"):
         unmet.append(f"an obstacle was hit (clearance {out['min_clearance_m'] * 1e3:.1f} mm)")
-    out["success_rule"] = success_rule(sc.tolerance)
+    from .simulate import perturbation_part
+
+    pert, pert_unmet = perturbation_part(log, sc)
+    out.update(pert)
+    unmet += pert_unmet
+    out["success_rule"] = success_rule(sc.tolerance) + (
+        ", and the perturbation asked for was applied" if pert["perturbation_requested"] else "")
     out["success_unmet"] = unmet
     out["success"] = not unmet
     return out
@@ -284,7 +313,9 @@ def track_rows(s: dict) -> list:
                      f"{e['max_heading_deg']:.2f} deg (vs {e['heading_against']})"))
         rows.append(("  vs the plan", f"RMS {p['rms_m'] * 1e3:.3f} mm, max {p['max_m'] * 1e3:.3f} mm"))
         lag = s["time_lag_s"]
-        rows.append(("time lag", f"median {lag['median_s'] * 1e3:+.0f} ms, max |lag| {lag['max_abs_s'] * 1e3:.0f} ms"))
+        if lag["median_s"] is not None:
+            rows.append(("time lag", f"median {lag['median_s'] * 1e3:+.0f} ms, max |lag| "
+                                     f"{lag['max_abs_s'] * 1e3:.0f} ms"))
     if s.get("obstacles"):
         rows.append(("clearance", f"min {s['min_clearance_m'] * 1e3:.1f} mm in closed loop (planned "
                                   f"{s['planned_min_clearance_m'] * 1e3:.1f} mm, margin {s['margin_m'] * 1e3:g} mm)"
@@ -297,14 +328,40 @@ def plan_before_run(scenario, slider, mpc) -> list[str]:
     Raises ValueError (planner.PlanningError) when there is no feasible route."""
     if hasattr(scenario, "attach"):
         scenario.attach(slider, mpc)
-    if hasattr(scenario, "notes"):
-        return scenario.notes()
+    out = scenario.notes() if hasattr(scenario, "notes") else []
+    out += [f"warning: {w}" for w in cannot_succeed(scenario)]
     if getattr(scenario, "obstacles", ()) and getattr(scenario, "reference", None) == "path":
-        scenario.reset()
-        scenario.prepare(scenario.initial_state())
         plan = scenario.plan
         c, i, k = min_clearance(plan.Xs, scenario.obstacles, slider.a, slider.b)
         vias = getattr(plan, "via_points", [])
-        return [f"{scenario.name}: route clear of {len(scenario.obstacles)} obstacles by at least {c * 1e3:.1f} mm"
-                f" ({len(vias)} detour via points; planned in {plan.plan_time_s * 1e3:.0f} ms)"]
-    return []
+        out.insert(0, f"{scenario.name}: route clear of {len(scenario.obstacles)} obstacles by at least "
+                      f"{c * 1e3:.1f} mm ({len(vias)} detour via points; planned in {plan.plan_time_s * 1e3:.0f} ms)")
+    return out
+
+
+def cannot_succeed(scenario) -> list[str]:
+    """Why a run of ``scenario`` cannot succeed, known before it starts (its model and MPC
+    attached): a plan through the goals longer than the duration, a perturbation asked for
+    after the run's end.  Plans a targets / poses scenario's "path" nominal (``prepare``)."""
+    why = []
+    name, duration = getattr(scenario, "name", ""), scenario.duration
+    if name in ("targets", "poses", "track") and (any(scenario.perturbation) or scenario.perturb_at_s > 0) \
+            and scenario.perturb_at_s >= duration:
+        why.append(f"scenario.perturb_at_s = {scenario.perturb_at_s:g} s is not before the end of the run "
+                   f"(scenario.duration {duration:g} s): the perturbation asked for is never applied, so the run "
+                   f"cannot succeed")
+    if name in ("targets", "poses") and scenario.reference == "path":
+        scenario.reset()
+        scenario.prepare(scenario.initial_state())
+        t_end = scenario.plan.t_end
+        if t_end > duration:
+            why.append(f"the plan through the {len(scenario.goals)} goals takes {t_end:.1f} s, longer than "
+                       f"scenario.duration = {duration:g} s: the run cannot reach them all (raise scenario.duration)")
+    elif name in ("targets", "poses"):  # the paper's straight lines: at least the distance at the speed
+        pts = [scenario.initial_state()[:2]] + [np.asarray(g.xy) for g in scenario.goals]
+        t_min = sum(math.dist(a, b) for a, b in zip(pts, pts[1:])) / scenario.velocity
+        if t_min > duration:
+            why.append(f"the goals lie {t_min * scenario.velocity:.3f} m apart along straight lines, at least "
+                       f"{t_min:.1f} s at scenario.velocity = {scenario.velocity:g} m/s, longer than "
+                       f"scenario.duration = {duration:g} s: the run cannot reach them all")
+    return why

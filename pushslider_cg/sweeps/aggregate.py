@@ -4,6 +4,8 @@ from __future__ import annotations
 import math
 import numpy as np
 
+from ..planning.obstacles import is_collision
+
 
 def _mm(v):
     return None if v is None or not math.isfinite(v) else v * 1e3
@@ -14,8 +16,8 @@ def failure_story(s: dict) -> str:
     if s["success"]:
         return ""
     missed = next((i for i, g in enumerate(s["goals"]) if not g["reached"]), None)
-    if missed is None:
-        return f"all goals reached, but {s['stop_reason']}"
+    if missed is None:  # e.g. an obstacle hit, the perturbation asked for never applied
+        return "all goals reached, but " + ("; ".join(s.get("success_unmet") or []) or s["stop_reason"])
     fe = s.get("final_error") or {}
     what = f"goal {missed + 1} {s['goals'][missed]['goal']} not reached ({s['stop_reason']}"
     if fe.get("position_m") is not None:
@@ -116,7 +118,7 @@ def aggregate(rows: list[dict], scenario: str, options: dict) -> dict:
     if any(r.get("min_clearance_mm") is not None for r in rows):  # obstacles: the smallest clearance of each run
         clear = [r["min_clearance_mm"] for r in rows if r.get("min_clearance_mm") is not None]
         agg["min_clearance_mm"] = {**_pct(clear), "min": min(clear)}
-        agg["collisions"] = sum(c <= 0 for c in clear)
+        agg["collisions"] = sum(bool(is_collision(c)) for c in clear)  # the run's rule (obstacles.py)
     agg["by_mu_p_mismatch"] = _bins(rows, "mu_p_mismatch", options.get("mu_p_mismatch", 0.0))
     agg["failures"] = [{k: r.get(k) for k in FAILURE_FIELDS if r.get(k) not in (None, "")}
                        for r in rows if not r["success"]][:40]

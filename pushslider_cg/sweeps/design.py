@@ -14,7 +14,7 @@ DEFAULT_PERTURB_MAX = (0.0, 0.02, 30.0, 0.01)
 NOMINAL_VECTOR_NAMES = ("x", "y", "theta_deg", "p_y")
 
 
-MISMATCH_KEYS = (("mu_p", "mu_p_mismatch"), ("mu_g", "mu_g_mismatch"), ("c", "c_mismatch"))
+MISMATCH_KEYS = (("mu_p", "mu_p_mismatch"), ("mu_g", "mu_g_mismatch"), ("c", "c_mismatch"), ("m", "m_mismatch"))
 
 
 GOAL_SCENARIOS = ("targets", "poses")  # goal lists drawn per run
@@ -73,6 +73,8 @@ def make_conditions(a) -> list[dict]:
                 c["targets"] = [[x, y, round(float(rng.uniform(-180.0, 180.0)), 1)] for x, y in c["targets"]]
         elif a.scenario == "track":  # the perturbation at a random time of the reference (track.py)
             c["perturb_at_s"] = round(float(rng.uniform(*a.perturb_window)), 4)
+        if getattr(a, "supports", None):  # drawn last: the other draws stay those of the seed
+            c["plant_support"] = str(a.supports[int(rng.integers(len(a.supports)))])
         conds.append(c)
     return conds
 
@@ -96,8 +98,10 @@ def run_config(base: dict, scenario: str, cond: dict, a_disturbance: dict) -> co
         base_x0 = sec["scenario"].get("x0", (0.0, 0.0, 0.0, 0.0))
         sec["scenario"]["x0"] = [float(b) + d for b, d in zip(base_x0, cond["x0"])]
     base_plant = config_mod.RunConfig(plant=dict(base["plant"])).plant_params()
+    if cond.get("plant_support"):
+        sec["plant"]["support"] = cond["plant_support"]
     for key, opt in MISMATCH_KEYS:
-        if cond[opt]:
+        if cond.get(opt):
             sec["plant"][key] = getattr(base_plant, key) * (1.0 + cond[opt])
     dist = dict(sec["disturbance"])
     dist.update(a_disturbance)

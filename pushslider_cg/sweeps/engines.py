@@ -15,12 +15,21 @@ runs on the remaining workers by itself.  A run whose worker keeps dying is
 the run's fault, not the worker's: after ``MAX_ATTEMPTS`` deaths it becomes an error row.
 
 Dask (the ``distributed`` package) is an optional extra: ``pip install 'pushslider_cg[dask]'``.
+
+The link to a Dask cluster carries pickled code both ways, so it must be authenticated:
+``tls://`` schedulers with the cluster's certificates (``dask_security``: ``--tls-ca-file``,
+``--tls-cert``, ``--tls-key``, Dask's own CLI names, or ``distributed.comm.tls`` in Dask's
+configuration), and a local cluster with temporary certificates (``--tls-local``:
+``Security.temporary()``, needs ``cryptography``).  A plain ``tcp://`` scheduler that is not
+on the loopback is used with a warning naming the risk (``link_warnings``).
 """
 from __future__ import annotations
 
 import collections
 import contextlib
+import ipaddress
 import logging
+import os
 import multiprocessing as mp
 import signal
 import threading
@@ -35,6 +44,7 @@ from .. import __version__
 ENGINES = ("processes", "dask")
 MAX_ATTEMPTS = 3  # a run is tried at most this often when its worker dies under it
 DASK_MISSING = "--engine dask needs the distributed package: pip install 'pushslider_cg[dask]'"
+TLS_FLAGS = "--tls-ca-file CA.pem --tls-cert CERT.pem [--tls-key KEY.pem]"
 
 
 class EngineLost(RuntimeError):
@@ -219,12 +229,16 @@ class DaskEngine:
     name = "dask"
 
     def __init__(self, workers: int, scheduler: str | None = None, connect_timeout_s: float = 10.0,
-                 workers_timeout_s: float = 60.0, max_attempts: int = MAX_ATTEMPTS):
+                 workers_timeout_s: float = 60.0, max_attempts: int = MAX_ATTEMPTS, security=None):
+        """security: a ``distributed.Security`` (``dask_security``) for the scheduler's link, or
+        for the local cluster (then it runs over tls:// with those certificates); None: none."""
         try:
             import distributed  # noqa: F401
         except ImportError:
             raise ValueError(DASK_MISSING) from None
         self.workers, self.scheduler, self.max_attempts = workers, scheduler, max_attempts
+        self.security = security
+        self.link_warnings = link_warnings(scheduler)  # said before connecting (sweep.main)
         self.connect_timeout_s, self.workers_timeout_s = connect_timeout_s, workers_timeout_s
         self.resubmitted = 0  # Dask reschedules lost runs itself; the client does not see it
         self.cluster = self.client = None
@@ -240,15 +254,17 @@ class DaskEngine:
             try:
                 if self.scheduler is None:
                     with _sigint_ignored():  # Ctrl-C stops the sweep, which stops its workers quietly
+                        tls = {} if self.security is None else {"security": self.security, "protocol": "tls://"}
                         self.cluster = distributed.LocalCluster(
                             n_workers=self.workers, threads_per_worker=1, processes=True, host="127.0.0.1",
                             scheduler_port=0, dashboard_address=None, silence_logs=logging.ERROR,
                             # its HTTP routes (health, metrics) on a free loopback port, not 8787
-                            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"})
-                    self.client = distributed.Client(self.cluster)
+                            scheduler_kwargs={"dashboard_address": "127.0.0.1:0"}, **tls)
+                    self.client = distributed.Client(self.cluster, security=self.security)
                 else:
-                    self.client = distributed.Client(self.scheduler, timeout=self.connect_timeout_s)
-            except (OSError, TimeoutError, RuntimeError) as e:
+                    self.client = distributed.Client(self.scheduler, timeout=self.connect_timeout_s,
+                                                     security=self.security)
+            except (OSError, TimeoutError, RuntimeError, ValueError) as e:
                 self.__exit__()
                 if self.scheduler is None:  # e.g. "Nanny failed to start": the reason is in the log above
                     raise ValueError(f"could not start a local Dask cluster of {self.workers} workers: {e}") from None
@@ -266,7 +282,15 @@ class DaskEngine:
             raise
         return self
 
-    def __exit__(self, *exc):
+    def __exit__(self, exc_type=None, *exc):
+        if exc_type is not None and self.cluster is not None:
+            # an interrupted sweep must not wait for the runs in flight (a LocalCluster closes
+            # gracefully: seconds): its own worker processes are stopped first
+            for nanny in list(getattr(self.cluster, "workers", {}).values()):
+                pid = getattr(getattr(nanny, "process", None), "pid", None)
+                if pid:
+                    with contextlib.suppress(OSError):
+                        os.kill(pid, signal.SIGKILL)
         for thing in (self.client, self.cluster):
             if thing is not None:
                 try:
@@ -279,7 +303,8 @@ class DaskEngine:
     def describe(self) -> str:
         nthreads = self.client.nthreads()
         where = "a local Dask cluster" if self.scheduler is None else f"the Dask cluster at {self.scheduler}"
-        return f"{len(nthreads)} workers ({sum(nthreads.values())} threads) of {where}"
+        tls = " over TLS" if self.client.scheduler.address.startswith("tls://") else ""
+        return f"{len(nthreads)} workers ({sum(nthreads.values())} threads) of {where}{tls}"
 
     def warnings(self) -> list[str]:
         """Workers with several threads run these CPU-bound Python runs no faster than one."""
@@ -352,12 +377,87 @@ def _sigint_ignored():
         signal.signal(signal.SIGINT, old)
 
 
-def make_engine(name: str, workers: int, scheduler: str | None = None):
-    """The engine of ``--engine NAME`` (ValueError with one line when it cannot be made)."""
+def is_loopback(address: str) -> bool:
+    """Whether a scheduler address (``tcp://host:port``, ``host:port``) is on this machine's loopback."""
+    loc = address.split("://", 1)[-1]
+    host = loc[1:loc.index("]")] if loc.startswith("[") and "]" in loc else loc.rsplit(":", 1)[0] if ":" in loc else loc
+    if host.lower() == "localhost":
+        return True
+    try:
+        return ipaddress.ip_address(host).is_loopback
+    except ValueError:  # a host name: it may be anywhere
+        return False
+
+
+def link_warnings(scheduler: str | None) -> list[str]:
+    """A warning for a scheduler reached without TLS off the loopback (none for tls:// or local)."""
+    if scheduler is None or scheduler.startswith("tls://") or is_loopback(scheduler):
+        return []
+    return [f"the Dask scheduler {scheduler} is reached without TLS: anyone who can reach that port can run "
+            f"code in every worker and in this process, or forge rows; use --scheduler tls://HOST:PORT with "
+            f"{TLS_FLAGS} (or distributed.comm.tls in Dask's configuration)"]
+
+
+def dask_security(scheduler: str | None = None, ca_file=None, cert=None, key=None, local: bool = False):
+    """The ``distributed.Security`` of the TLS options, or None when none is needed; ValueError
+    with one line for a missing file, a certificate that does not load, or options that do not
+    go together.  Called before any work starts."""
+    files = {"--tls-ca-file": ca_file, "--tls-cert": cert, "--tls-key": key}
+    given = {flag: str(v) for flag, v in files.items() if v is not None}
+    tls_scheduler = scheduler is not None and scheduler.startswith("tls://")
+    if local and scheduler is not None:
+        raise ValueError(f"--tls-local starts a local cluster with temporary certificates; for --scheduler "
+                         f"{scheduler} give {TLS_FLAGS}")
+    if local and given:
+        raise ValueError(f"--tls-local makes its own temporary certificates: leave out {', '.join(given)}")
+    if given and not tls_scheduler:
+        where = f"--scheduler {scheduler}" if scheduler else "the local cluster (use --tls-local)"
+        raise ValueError(f"{', '.join(given)} apply to a tls:// scheduler (--scheduler tls://HOST:PORT), "
+                         f"not to {where}")
+    if not (local or tls_scheduler):
+        return None
+    try:
+        import dask
+        from distributed.security import Security
+    except ImportError:
+        raise ValueError(DASK_MISSING) from None
+    if local:
+        try:
+            return Security.temporary()
+        except ImportError:
+            raise ValueError("--tls-local needs the cryptography package: pip install 'pushslider_cg[dask]'") from None
+    for flag, path in given.items():
+        if not os.path.isfile(path):
+            raise ValueError(f"{flag} {path}: no such file")
+        if not os.access(path, os.R_OK):
+            raise ValueError(f"{flag} {path}: not readable")
+    if given:
+        if ca_file is None or cert is None:
+            raise ValueError(f"--scheduler {scheduler} needs both --tls-ca-file and --tls-cert (and --tls-key "
+                             f"unless the key is in the certificate file)")
+        security = Security(tls_ca_file=str(ca_file), tls_client_cert=str(cert),
+                            tls_client_key=None if key is None else str(key), require_encryption=True)
+    elif dask.config.get("distributed.comm.tls.ca-file", None):
+        security = Security()  # distributed.comm.tls from Dask's configuration
+    else:
+        raise ValueError(f"--scheduler {scheduler} needs the cluster's certificates: {TLS_FLAGS}, or "
+                         f"distributed.comm.tls in Dask's configuration")
+    try:
+        security.get_connection_args("client")  # loads the files now: a bad one is one line, not a traceback later
+    except (OSError, ValueError) as e:  # ssl.SSLError is an OSError
+        raise ValueError(f"the TLS files for {scheduler} do not load ({e}); check {', '.join(given) or 'distributed.comm.tls'}") from None
+    return security
+
+
+def make_engine(name: str, workers: int, scheduler: str | None = None, security=None):
+    """The engine of ``--engine NAME`` (ValueError with one line when it cannot be made);
+    security: ``dask_security(...)`` for the Dask engine."""
     if name not in ENGINES:
         raise ValueError(f"--engine must be one of {', '.join(ENGINES)}, got {name!r}")
     if scheduler is not None and name != "dask":
         raise ValueError(f"--scheduler {scheduler} needs --engine dask")
+    if security is not None and name != "dask":
+        raise ValueError("the --tls-* options need --engine dask")
     if name == "dask":
-        return DaskEngine(workers, scheduler)
+        return DaskEngine(workers, scheduler, security=security)
     return InProcessEngine() if workers == 1 else ProcessPoolEngine(workers)

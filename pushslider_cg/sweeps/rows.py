@@ -19,7 +19,8 @@ ROW_FIELDS = (
     "completion_time_s", "final_distance_mm", "max_abs_p_y_mm", "fallbacks", "family_failures",
     "pushes_applied", "reference", "goal_errors_mm", "replans", "failed_goal", "tick_ms_median", "tick_ms_max",
     "plan_ms", "replan_ms_max", "tick_nominal_ms_max", "ticks_over_period", "wall_s", "error",
-    "track_rms_mm", "track_max_mm", "track_heading_max_deg", "track_lag_ms", "min_clearance_mm")
+    "track_rms_mm", "track_max_mm", "track_heading_max_deg", "track_lag_ms", "min_clearance_mm",
+    "perturbation_applied", "m_mismatch", "plant_support", "plant", "c_final_mm")
 
 
 TIMING_FIELDS = ("tick_ms_median", "tick_ms_max", "plan_ms", "replan_ms_max", "tick_nominal_ms_max",
@@ -31,7 +32,7 @@ def condition_row(cond: dict) -> dict:
     row = {f"perturb_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["perturb"])}
     row.update({f"x0_{c}": v for c, v in zip(NOMINAL_VECTOR_NAMES, cond["x0"])})
     row.update(run=cond["run"], seed=cond["seed"], perturb_at_s=cond.get("perturb_at_s"),
-               **{opt: cond[opt] for _, opt in MISMATCH_KEYS})
+               plant_support=cond.get("plant_support"), **{opt: cond.get(opt, 0.0) for _, opt in MISMATCH_KEYS})
     return row
 
 

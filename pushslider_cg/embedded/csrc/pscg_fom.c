@@ -87,6 +87,15 @@ int pscg_fom_set_settings(pscg_fom *c, const pscg_fom_settings *s) {
 }
 
 /* ---------------------------------------------------------------- 1. the data buffer */
+/* theta moved by k 2 pi to the branch nearest ref, unchanged when already within pi of it: a
+ * sensor's yaw in (-pi, pi] against an unwrapped nominal.  The arithmetic of
+ * dynamics/angles.py nearest_branch, bit for bit. */
+static double pscg_nearest_branch(double theta, double ref) {
+  const double two_pi = 6.283185307179586476925286766559;
+  const double k = floor((theta - ref) / two_pi + 0.5);
+  return k == 0.0 ? theta : theta - k * two_pi;
+}
+
 static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *Us) {
   const pscg_fom_settings *s = &c->settings;
   double *b = c->buf;
@@ -94,6 +103,7 @@ static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *U
   double *res[PSCG_FOM_LIN_SZ_RES];
   int n, i;
   for (i = 0; i < NX; ++i) c->X[i] = x0[i];
+  c->X[2] = pscg_nearest_branch(x0[2], Xs[2]); /* the heading on the circle, near the nominal's */
   for (i = NX; i < NX * N; ++i) c->X[i] = Xs[i];
   for (i = 0; i < NU * N; ++i) c->U[i] = Us[i];
 #if PSCG_FOM_LIN_BATCH
@@ -125,7 +135,7 @@ static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *U
   }
 #endif
   for (i = PSCG_FOM_OFF_A; i < PSCG_FOM_OFF_E; ++i) b[i] *= s->h; /* A, B, F blocks times h */
-  for (i = 0; i < NX; ++i) b[PSCG_FOM_OFF_XBAR0 + i] = x0[i] - Xs[i];
+  for (i = 0; i < NX; ++i) b[PSCG_FOM_OFF_XBAR0 + i] = c->X[i] - Xs[i];
   for (n = 0; n < N; ++n)
     for (i = 0; i < NX; ++i) b[PSCG_FOM_OFF_DXS + NX * n + i] = Xs[NX * (n + 1) + i] - Xs[NX * n + i];
   for (i = 0; i < NU * N; ++i) b[PSCG_FOM_OFF_US + i] = Us[i];

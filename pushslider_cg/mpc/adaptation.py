@@ -1,0 +1,274 @@
+"""Online estimation of the limit surface's c (and, optionally, mu_p), and a controller that uses it.
+
+Nobody knows c of their object in advance, and real tables do not press uniformly: a box on
+its four corners turns about 25 % slower than the ellipsoid with the uniform-pressure c
+predicts.  With c wrong, the FOM's linearisation is wrong, and a turn of the plan becomes a
+steady offset that no tolerance of millimetres absorbs.  c is observable from what the
+controller already sees: the measured state one period after an input.
+
+``CEstimator`` is recursive least squares on (log c, log mu_p).  Each period it predicts the
+slider's motion over h with the model's own hybrid dynamics (the compiled ``pscg_hybrid``, one
+RK4 step) at the current estimate and at nearby values, and updates the estimate from the
+difference between the measured and the predicted motion (body-frame lateral displacement,
+heading change on the circle, the contact's drift along the face; in the QP's characteristic
+units).  The sensitivity to c is zero for a straight central push, so a straight push teaches
+nothing and changes nothing; a turn, or an off-centre contact, does.  Samples that no model
+explains (a push or a scripted perturbation: a residual over ``outlier`` units) are skipped, and
+so are the first ``warmup`` periods (the start of a push is a dynamic transient).  A prior on the
+model's values keeps the estimate there until the data say otherwise; ``forgetting`` lets it
+follow a change; bounds keep it within ratios of the model's values.
+
+mu_p is off by default (``estimate_mu_p``): it is informed only by samples that slide, and on
+MuJoCo's corner-supported box the micro-slip of a sticking contact read as sliding drove it to
+0.16-0.24 where the probes identify 0.30 (``python -m pushslider_cg.identify``), which narrowed
+the cone and lengthened every replan.
+
+``AdaptiveController(inner, settings)`` wraps a ``FOMController`` (anything with
+``set_model(slider)`` and ``control``): before each tick it feeds the estimator the last
+measured state, the input it applied and the new measured state, and sets the inner
+controller's model to the estimate, so the MPC's linearisation adapts every tick.
+``model_now()`` is the model to plan with: the estimate once its standard deviation is below
+``plan_std``, else the configured model; the goal scenarios replan with it when the plan's turns
+leave the adapted model's motion cone (``scenarios.MAX_CONE_USE``).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..dynamics import native
+from ..dynamics.model import NU, NX
+from ..dynamics.params import SliderParams, check_finite, check_positive, settings_from_dict, settings_to_dict
+
+# residual units: the QP's characteristic units (qp.STATE_UNITS) for lateral motion and heading
+_LENGTH, _ANGLE = 0.01, 0.1
+
+
+@dataclass(frozen=True)
+class AdaptSettings:
+    """The ``[adapt]`` section: online estimation of the model's c (and mu_p).
+
+    estimate_c: estimate c online (default true); estimate_mu_p: mu_p too (default false: see the
+    module docstring); prior_std, mu_p_prior_std: the prior's standard deviations on log c and
+    log mu_p (0.3: about +-30 %); noise_std: the residual's standard deviation per period in
+    characteristic units (0.03: 0.3 mm, 3 mrad); forgetting: RLS forgetting factor per period
+    (1: never forget); c_min_ratio, c_max_ratio, mu_p_min_ratio, mu_p_max_ratio: bounds of the
+    estimates relative to the model's values; outlier: a residual above this many units is not a
+    sample (a push); slide_min [m]: mu_p learns only from periods whose contact drifts more;
+    warmup: periods skipped at the start; plan_std: the relative uncertainty below which planning
+    uses the estimate.
+    """
+
+    estimate_c: bool = True
+    estimate_mu_p: bool = False
+    prior_std: float = 0.3
+    mu_p_prior_std: float = 0.3
+    noise_std: float = 0.03
+    forgetting: float = 0.998
+    c_min_ratio: float = 0.5
+    c_max_ratio: float = 3.0
+    mu_p_min_ratio: float = 0.3
+    mu_p_max_ratio: float = 2.0
+    outlier: float = 0.5
+    slide_min: float = 2e-4
+    warmup: int = 5
+    plan_std: float = 0.05
+
+    def __post_init__(self):
+        for k in ("estimate_c", "estimate_mu_p"):
+            if not isinstance(getattr(self, k), bool):
+                raise ValueError(f"{k} must be true or false, got {getattr(self, k)!r}")
+        for k in ("prior_std", "mu_p_prior_std", "noise_std", "c_min_ratio", "c_max_ratio", "mu_p_min_ratio",
+                  "mu_p_max_ratio", "outlier", "slide_min", "plan_std"):
+            object.__setattr__(self, k, check_positive(k, getattr(self, k)))
+        f = check_finite("forgetting", self.forgetting)
+        if not 0.5 <= f <= 1.0:
+            raise ValueError(f"forgetting must be in [0.5, 1], got {self.forgetting!r}")
+        object.__setattr__(self, "forgetting", f)
+        if isinstance(self.warmup, bool) or not isinstance(self.warmup, int) or self.warmup < 0:
+            raise ValueError(f"warmup must be an integer >= 0, got {self.warmup!r}")
+        for k in ("c", "mu_p"):
+            lo, hi = getattr(self, f"{k}_min_ratio"), getattr(self, f"{k}_max_ratio")
+            if not lo <= 1.0 <= hi:
+                raise ValueError(f"{k}_min_ratio <= 1 <= {k}_max_ratio must hold, got {lo}, {hi}")
+
+    @property
+    def active(self) -> bool:
+        return self.estimate_c or self.estimate_mu_p
+
+    @classmethod
+    def from_dict(cls, d: dict | None, where: str = "adapt") -> "AdaptSettings":
+        return settings_from_dict(cls, d, where)
+
+    def to_dict(self) -> dict:
+        return settings_to_dict(self)
+
+
+class CEstimator:
+    """Recursive least squares on (log c, log mu_p) from one-period motions (the module docstring).
+
+    c shapes the turn (lateral motion and heading change); mu_p only where the contact slides (the
+    contact's drift along the face), so it moves only on samples that slide or that the model
+    predicts near the cone's edge.  ``c``, ``mu_p``: the estimates; ``model``: the configured
+    slider with them.
+    """
+
+    def __init__(self, slider: SliderParams, h: float, settings: AdaptSettings | None = None,
+                 substeps: int = 1, model: native.NativeModel | None = None):
+        self.slider, self.h = slider, check_positive("h", h)
+        self.settings = s = settings or AdaptSettings()
+        self.c0, self.mu_p0 = slider.c, slider.mu_p
+        self.theta0 = np.array([math.log(self.c0), math.log(self.mu_p0)])
+        self.theta = self.theta0.copy()
+        self.active = np.array([s.estimate_c, s.estimate_mu_p])
+        self.prior = np.diag([1.0 / s.prior_std ** 2, 1.0 / s.mu_p_prior_std ** 2])
+        self.info = self.prior.copy()  # information on theta (inverse covariance)
+        self._lo = self.theta0 + np.log([s.c_min_ratio, s.mu_p_min_ratio])
+        self._hi = self.theta0 + np.log([s.c_max_ratio, s.mu_p_max_ratio])
+        self._f = (model or native.load()).buffered("pscg_hybrid")
+        self._params = slider.vector()  # [c, mu_p, a]
+        self.substeps = substeps
+        self.samples = 0
+        self.skipped = 0
+        self.warmup_left = s.warmup
+
+    @property
+    def c(self) -> float:
+        return math.exp(self.theta[0])
+
+    @property
+    def mu_p(self) -> float:
+        return math.exp(self.theta[1])
+
+    @property
+    def model(self) -> SliderParams:
+        return self.slider.with_(c=self.c, mu_p=self.mu_p)
+
+    @property
+    def std(self) -> np.ndarray:
+        """Posterior standard deviations of (log c, log mu_p): ~ the relative uncertainty."""
+        return np.sqrt(np.diag(np.linalg.inv(self.info)))
+
+    @property
+    def confident(self) -> bool:
+        """Every estimated parameter known to ``plan_std`` (relative) or better."""
+        return bool(np.all(self.std[self.active] < self.settings.plan_std))
+
+    def _xdot(self, x, u, c, mu_p):
+        f = self._f
+        f.args[0][:] = x
+        f.args[1][:] = u
+        self._params[0], self._params[1] = c, mu_p
+        f.args[2][:] = self._params
+        f()
+        return f.res[0].copy()
+
+    def predict(self, x, u, c, mu_p=None) -> np.ndarray:
+        """x after one period h with u held, by the model's hybrid dynamics at (c, mu_p) (RK4)."""
+        mu_p = self.mu_p if mu_p is None else mu_p
+        dt = self.h / self.substeps
+        x = np.array(x, float)
+        for _ in range(self.substeps):
+            k1 = self._xdot(x, u, c, mu_p)
+            k2 = self._xdot(x + 0.5 * dt * k1, u, c, mu_p)
+            k3 = self._xdot(x + 0.5 * dt * k2, u, c, mu_p)
+            k4 = self._xdot(x + dt * k3, u, c, mu_p)
+            x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        return x
+
+    @staticmethod
+    def _features(x0, x1) -> np.ndarray:
+        """The motion the model's parameters shape: lateral displacement in the starting body frame,
+        heading change (on the circle), the contact's drift along the face."""
+        th = x0[2]
+        d = x1[:2] - x0[:2]
+        lateral = -math.sin(th) * d[0] + math.cos(th) * d[1]
+        dtheta = math.remainder(x1[2] - x0[2], 2.0 * math.pi)
+        return np.array([lateral / _LENGTH, dtheta / _ANGLE, (x1[3] - x0[3]) / _LENGTH])
+
+    def update(self, x_prev, u_prev, x_now) -> float:
+        """One period's sample (measured state, applied input, measured state one period later);
+        the estimate of c after it (``mu_p`` is updated too)."""
+        s = self.settings
+        x_prev, u_prev, x_now = (np.asarray(v, float) for v in (x_prev, u_prev, x_now))
+        if u_prev.shape != (NU,) or x_prev.shape != (NX,) or x_now.shape != (NX,) or u_prev[0] <= 0.0:
+            self.skipped += 1  # no push, no information (and separation is free of c and mu_p)
+            return self.c
+        if self.warmup_left > 0:  # the start of a push: a dynamic transient the quasi-static model lacks
+            self.warmup_left -= 1
+            self.skipped += 1
+            return self.c
+        c, mu = self.c, self.mu_p
+        meas = self._features(x_prev, x_now)
+        pred = self._features(x_prev, self.predict(x_prev, u_prev, c, mu))
+        r = meas - pred
+        if not np.all(np.isfinite(r)) or np.abs(r).max() > s.outlier:
+            self.skipped += 1
+            return c
+        step = 1e-3
+        sens = np.zeros((3, 2))  # d features / d (log c, log mu_p)
+        if self.active[0]:
+            sens[:, 0] = (self._features(x_prev, self.predict(x_prev, u_prev, c * (1 + step), mu)) - pred) / step
+        # mu_p only from samples that slide in the plant or the model (the contact's drift over the
+        # period above slide_min): a physics engine's micro-slip under a sticking contact is not the
+        # Coulomb cone's edge, and read as one it would shrink mu_p
+        if self.active[1] and max(abs(meas[2]), abs(pred[2])) * _LENGTH > s.slide_min:
+            sens[:, 1] = (self._features(x_prev, self.predict(x_prev, u_prev, c, mu * (1 + step))) - pred) / step
+        w = 1.0 / s.noise_std ** 2
+        # forgetting pulls the information back towards the prior's, never below it, and the
+        # estimate towards the prior's mean in proportion to what it removed
+        self.info = self.prior + s.forgetting * (self.info - self.prior) + w * sens.T @ sens
+        pull = (1.0 - s.forgetting) * self.prior @ (self.theta0 - self.theta)
+        self.theta = self.theta + np.linalg.solve(self.info, w * sens.T @ r + pull) * self.active
+        self.theta = np.minimum(np.maximum(self.theta, self._lo), self._hi)
+        self.samples += 1
+        return self.c
+
+
+class AdaptiveController:
+    """A controller whose model's c follows ``CEstimator`` (the module docstring)."""
+
+    def __init__(self, inner, settings: AdaptSettings | None = None, model: native.NativeModel | None = None):
+        self.inner = inner
+        self.adapt = settings or AdaptSettings()
+        self.settings = inner.settings
+        self.slider = inner.slider  # the configured model: the planner plans with it
+        self.estimator = CEstimator(inner.slider, inner.settings.h, self.adapt, model=model)
+        self._last: tuple | None = None
+        self.c_history: list = []
+        self.mu_p_history: list = []
+
+    def __getattr__(self, name):  # fallbacks, families, ... of the inner controller
+        return getattr(self.__dict__["inner"], name)
+
+    def reset(self) -> None:
+        self._last = None
+
+    def model_now(self) -> SliderParams:
+        """The model to plan with now: the estimate once it is known to ``plan_std``, else the configured
+        model (a plan made on a guess of the first few samples would lock the guess in)."""
+        return self.estimator.model if self.estimator.confident else self.slider
+
+    def control(self, x0, Xs, Us):
+        if self._last is not None:
+            self.estimator.update(self._last[0], self._last[1], x0)
+            est = self.estimator
+            if (est.c, est.mu_p) != (self.inner.slider.c, self.inner.slider.mu_p):
+                self.inner.set_model(est.model)
+        res = self.inner.control(x0, Xs, Us)
+        self._last = (np.array(x0, float), np.array(res.u, float))
+        self.c_history.append(self.estimator.c)
+        self.mu_p_history.append(self.estimator.mu_p)
+        return res
+
+    def report(self) -> dict:
+        """For the summary: the model's c, the final estimate, and the samples used."""
+        return {"c_model_m": self.estimator.c0, "c_final_m": self.estimator.c,
+                "c_min_m": min(self.c_history, default=self.estimator.c0),
+                "c_max_m": max(self.c_history, default=self.estimator.c0),
+                "mu_p_model": self.estimator.mu_p0, "mu_p_final": self.estimator.mu_p,
+                "mu_p_min": min(self.mu_p_history, default=self.estimator.mu_p0),
+                "mu_p_max": max(self.mu_p_history, default=self.estimator.mu_p0),
+                "samples": self.estimator.samples, "skipped": self.estimator.skipped}
