@@ -38,6 +38,7 @@ def test_interrupted_solve_is_never_a_result(monkeypatch):
         s.solve()
 
 
+@pytest.mark.slow  # a real SIGINT to a subprocess: seconds each
 def test_a_sigint_caught_by_osqp_becomes_keyboard_interrupt():
     """A real SIGINT during a long OSQP solve: KeyboardInterrupt, whether OSQP saw it in its
     iterations or not (its flag, osqp_is_interrupted)."""
@@ -106,11 +107,13 @@ def _check(rc, dt, out, err):
     assert "interrupted" in err.splitlines()[-1], err
 
 
+@pytest.mark.slow  # a real SIGINT to a subprocess: seconds each
 @pytest.mark.parametrize("name", list(COMMANDS))
 def test_sigint_exits_130(name, tmp_path):
     _check(*_interrupt(COMMANDS[name], tmp_path, 6.0, group=name.startswith("sweep")))
 
 
+@pytest.mark.slow  # a real SIGINT to a subprocess: seconds each
 def test_interrupted_sweep_resumes(tmp_path):
     _check(*_interrupt(COMMANDS["sweep-in-process"], tmp_path, 6.0, group=True))
     rows = (tmp_path / "out" / "runs.csv").read_text().splitlines()

@@ -33,7 +33,7 @@ import numpy as np
 
 from . import controller_codegen
 from ..dynamics import native
-from ..mpc.fom import CONCURRENT_USE, check_nominal, check_state
+from ..mpc.fom import check_nominal, check_state, exclusive
 from ..dynamics.model import NU, NX
 from ..dynamics.params import MPCSettings, SliderParams
 
@@ -199,19 +199,12 @@ class CFOMController:
     def _ptr(a: np.ndarray):
         return a.ctypes.data_as(ctypes.POINTER(ctypes.c_double))
 
+    @exclusive
     def control(self, x0, Xs, Us) -> CControlResult:
         """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N).
 
         RuntimeError when another thread is inside control() of this controller (the C struct
         and the argument buffers are one tick's state): one controller per thread."""
-        if not self._busy.acquire(blocking=False):
-            raise RuntimeError(CONCURRENT_USE.format(type(self).__name__))
-        try:
-            return self._control(x0, Xs, Us)
-        finally:
-            self._busy.release()
-
-    def _control(self, x0, Xs, Us) -> CControlResult:
         N = self.N
         self._require_open()
         x0 = check_state("x0 (measured state)", x0)

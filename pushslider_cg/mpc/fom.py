@@ -6,6 +6,7 @@ every family fails the controller falls back to a safe input and says so.
 """
 from __future__ import annotations
 
+import functools
 import threading
 from dataclasses import dataclass, field
 
@@ -63,6 +64,21 @@ def check_nominal(Xs, Us, N: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 CONCURRENT_USE = "{}.control called from two threads at once: use one controller per thread"
+
+
+def exclusive(control):
+    """``control`` refused (RuntimeError, CONCURRENT_USE) while another thread is inside it on the same
+    controller (``self._busy``, a threading.Lock): its buffers and solvers are one tick's state."""
+    @functools.wraps(control)
+    def wrapper(self, *args, **kwargs):
+        if not self._busy.acquire(blocking=False):
+            raise RuntimeError(CONCURRENT_USE.format(type(self).__name__))
+        try:
+            return control(self, *args, **kwargs)
+        finally:
+            self._busy.release()
+
+    return wrapper
 
 FIRST_STEP_INFEASIBLE = QPResult(False, "primal infeasible (first step, not solved)", None, float("nan"), 0, 0.0)
 
@@ -168,19 +184,12 @@ class FOMController:
                             r.solve_time_s)
         return r
 
+    @exclusive
     def control(self, x0, Xs, Us) -> ControlResult:
         """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N).
 
-        RuntimeError when another thread is inside control() of this controller (its buffers
-        and solvers are one tick's state): one controller per thread."""
-        if not self._busy.acquire(blocking=False):
-            raise RuntimeError(CONCURRENT_USE.format(type(self).__name__))
-        try:
-            return self._control(x0, Xs, Us)
-        finally:
-            self._busy.release()
-
-    def _control(self, x0, Xs, Us) -> ControlResult:
+        RuntimeError when another thread is inside control() of this controller: one controller
+        per thread."""
         N = self.settings.N
         x0 = check_state("x0 (measured state)", x0)
         Xs, Us = check_nominal(Xs, Us, N)

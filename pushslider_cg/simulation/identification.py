@@ -47,7 +47,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..dynamics.model import NX
 from ..dynamics.params import SLIDER_KEYS, SliderParams
 
 __all__ = ["RUN_COLUMNS", "ROBOT_COLUMNS", "MIN_SAMPLES", "IdentificationError", "Samples", "samples_from_csv",

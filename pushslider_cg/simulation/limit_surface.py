@@ -53,15 +53,13 @@ and moments scaled by L), so the twist components are of one size.
 from __future__ import annotations
 
 import math
-from collections import Counter
 from dataclasses import dataclass
 
 import numpy as np
 
-from ..dynamics.model import NU, NX
-from ..dynamics.params import SliderParams, check_vector
+from ..dynamics.params import SliderParams
 from ..user_input import did_you_mean
-from .plant import StepResult
+from .plant import VectorFieldPlant
 
 __all__ = ["SUPPORTS", "support_points", "friction_wrench", "dissipation", "LimitSurface",
            "ContactSolution", "ExactPlant"]
@@ -451,7 +449,7 @@ class LimitSurface:
                                np.array(F[:2], dtype=float), v_t - scale * ct)
 
 
-class ExactPlant:
+class ExactPlant(VectorFieldPlant):
     """The slider on the exact limit surface of its support, with the interface of
     ``plant.Plant``.
 
@@ -476,25 +474,3 @@ class ExactPlant:
         V = sol.V
         return np.array([c * V[0] - s * V[1], s * V[0] + c * V[1], V[2], sol.p_y_dot]), sol.mode
 
-    def step(self, x, u, h: float, substeps: int = 10) -> StepResult:
-        """Advance x over h with u held, in `substeps` RK4 steps (as ``Plant.step``)."""
-        x = check_vector("x", x, NX)
-        u = check_vector("u", u, NU)
-        if not (h > 0 and np.isfinite(h)):
-            raise ValueError(f"h must be positive and finite, got {h!r}")
-        if int(substeps) < 1:
-            raise ValueError(f"substeps must be >= 1, got {substeps!r}")
-        dt = h / int(substeps)
-        modes: Counter = Counter()
-        for _ in range(int(substeps)):
-            k1, mode = self.xdot(x, u)
-            modes[mode] += 1
-            k2, _ = self.xdot(x + 0.5 * dt * k1, u)
-            k3, _ = self.xdot(x + 0.5 * dt * k2, u)
-            k4, _ = self.xdot(x + dt * k3, u)
-            x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-            if not np.all(np.isfinite(x)):
-                return StepResult(x, modes, left_face=False, diverged=True)
-            if abs(x[3]) > 0.5 * self.params.b:
-                return StepResult(x, modes, left_face=True)
-        return StepResult(x, modes)

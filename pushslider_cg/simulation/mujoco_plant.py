@@ -23,7 +23,7 @@ Conventions (those of ``dynamics/model.py``)
   when > 0, "slide_down" when < 0.  ``StepResult.modes`` counts MuJoCo steps.
 
 The setup, and why (measured on the default slider, SliderParams(); see
-``tools/mujoco_openloop.py``)
+``tools/openloop_table.py``, its table in docs/results/openloop.md)
 --------------------------------------------------------------------------------
 * Pusher on joints, not mocap: two world slide joints (x, y) on a heavy base
   (``pusher_mass`` 10 kg) driven by a velocity actuator (kv) plus a position actuator
@@ -83,14 +83,14 @@ from __future__ import annotations
 import math
 import time
 from collections import Counter
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
-from ..dynamics.model import NU, NX
+from ..dynamics.model import NX
 from ..dynamics.params import SliderParams, check_finite, check_positive, check_vector
 from ..user_input import check_choice
-from .plant import StepResult
+from .plant import StepResult, check_step
 from .plants import MUJOCO_MISSING
 
 try:  # optional dependency
@@ -428,12 +428,7 @@ class MuJoCoPlant:
     # ------------------------------------------------------------------- step
     def step(self, x, u, h: float, substeps: int = 10) -> StepResult:
         """Advance over h seconds with u held (round(h / timestep) MuJoCo steps)."""
-        x = check_vector("x", x, NX)
-        u = check_vector("u", u, NU)
-        if not (h > 0 and np.isfinite(h)):
-            raise ValueError(f"h must be positive and finite, got {h!r}")
-        if int(substeps) < 1:
-            raise ValueError(f"substeps must be >= 1, got {substeps!r}")
+        x, u, h, _ = check_step(x, u, h, substeps)
         s, d, mj = self.settings, self.data, _mujoco
         if (not self._synced or self._x_meas is None
                 or np.max(np.abs(x - self._x_meas)) > s.resync_tol):

@@ -19,7 +19,47 @@ from ..dynamics.params import SliderParams, check_vector
 _DEFAULT = SliderParams()
 
 
-class Plant:
+def check_step(x, u, h, substeps) -> tuple:
+    """The arguments of every plant's ``step``, checked: (x (4,), u (2,), h, substeps)."""
+    x = check_vector("x", x, NX)
+    u = check_vector("u", u, NU)
+    if not (h > 0 and np.isfinite(h)):
+        raise ValueError(f"h must be positive and finite, got {h!r}")
+    if int(substeps) < 1:
+        raise ValueError(f"substeps must be >= 1, got {substeps!r}")
+    return x, u, h, int(substeps)
+
+
+class VectorFieldPlant:
+    """A plant given by its vector field ``xdot(x, u) -> (x_dot, mode)`` and ``params``; ``step``
+    integrates it (the ellipsoidal ``Plant`` here, the exact limit surface's ``ExactPlant``)."""
+
+    params: SliderParams
+
+    def step(self, x, u, h: float, substeps: int = 10) -> "StepResult":
+        """Advance x over h with u held, in `substeps` RK4 steps.
+
+        Stops early (``left_face``) when the contact point leaves the face,
+        |p_y| > b/2, or the state stops being finite (``diverged``).
+        """
+        x, u, h, substeps = check_step(x, u, h, substeps)
+        dt = h / substeps
+        modes: Counter = Counter()
+        for _ in range(substeps):
+            k1, mode = self.xdot(x, u)
+            modes[mode] += 1
+            k2, _ = self.xdot(x + 0.5 * dt * k1, u)
+            k3, _ = self.xdot(x + 0.5 * dt * k2, u)
+            k4, _ = self.xdot(x + dt * k3, u)
+            x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+            if not np.all(np.isfinite(x)):
+                return StepResult(x, modes, left_face=False, diverged=True)
+            if abs(x[3]) > 0.5 * self.params.b:
+                return StepResult(x, modes, left_face=True)
+        return StepResult(x, modes)
+
+
+class Plant(VectorFieldPlant):
     """The simulated slider: the hybrid quasi-static dynamics with fixed parameters.
 
     ``Plant(params=SliderParams())``.  State x, shape (4,): [x m, y m, theta rad, p_y m];
@@ -41,34 +81,6 @@ class Plant:
         self._f.args[1][:] = u
         self._f()
         return self._f.res[0].copy(), MODE_CODES[int(self._f.res[1][0])]
-
-    def step(self, x, u, h: float, substeps: int = 10) -> "StepResult":
-        """Advance x over h with u held, in `substeps` RK4 steps.
-
-        Stops early (``left_face``) when the contact point leaves the face,
-        |p_y| > b/2, or the state stops being finite (``diverged``).
-        """
-        x = check_vector("x", x, NX)
-        u = check_vector("u", u, NU)
-        if not (h > 0 and np.isfinite(h)):
-            raise ValueError(f"h must be positive and finite, got {h!r}")
-        if int(substeps) < 1:
-            raise ValueError(f"substeps must be >= 1, got {substeps!r}")
-        dt = h / int(substeps)
-        modes: Counter = Counter()
-        for _ in range(int(substeps)):
-            k1, mode = self.xdot(x, u)
-            modes[mode] += 1
-            k2, _ = self.xdot(x + 0.5 * dt * k1, u)
-            k3, _ = self.xdot(x + 0.5 * dt * k2, u)
-            k4, _ = self.xdot(x + dt * k3, u)
-            x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-            if not np.all(np.isfinite(x)):
-                return StepResult(x, modes, left_face=False, diverged=True)
-            if abs(x[3]) > 0.5 * self.params.b:
-                return StepResult(x, modes, left_face=True)
-        return StepResult(x, modes)
-
 
 @dataclass
 class StepResult:

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, fields
+from dataclasses import dataclass, fields, replace
 
 import numpy as np
 
@@ -332,7 +332,7 @@ class _GoalScenario(_ConfiguredStart):
         again only when the model has moved by more than 1 % since the last time."""
         key = (round(math.log(model.c), 2), round(math.log(model.mu_p), 2))
         if self._cone_key != key:
-            turn = abs(primitives(self._plan_slider, self.planner_settings, self._mpc).u["L"][1])
+            turn = abs(primitives(self._plan_slider, self._plan_settings, self._mpc).u["L"][1])
             gamma_now = primitives(model, self.planner_settings, self._mpc).gamma_t
             self._cone_key, self._cone_value = key, turn / (gamma_now * self.planner_settings.speed)
         return self._cone_value
@@ -341,16 +341,21 @@ class _GoalScenario(_ConfiguredStart):
         remaining = self.goals[self.current:]
         self._plan_slider = self._slider if self._model_now is None else self._model_now()
         self._cone_key = None
+        settings = self.planner_settings
+        if self._plan_slider is not self._slider and self._plan_slider != self._slider:
+            # an identified model needs less margin than a guessed one: its turns go closer to its cone
+            settings = replace(settings, turn_fraction=max(settings.turn_fraction, ADAPTED_TURN_FRACTION))
+        self._plan_settings = settings
         # a replan runs inside a control tick with the same heading search as the first plan:
         # a search every 30 deg instead of 10 made the paper targets' route 39 % longer and
         # saved little (the bench_planner command measures both)
         if self.obstacles:  # Dubins route with detours around the obstacles (obstacles.py)
-            plan = plan_clear_route(x, remaining, self._plan_slider, self._mpc, self.planner_settings, self.obstacles,
+            plan = plan_clear_route(x, remaining, self._plan_slider, self._mpc, settings, self.obstacles,
                                     self.margin, strict=self.plan is None)  # in a run: never raises
             if not plan.clear:
                 why += "; no route clear of the obstacles found: the least-violating one"
         else:
-            plan = plan_path(x, remaining, self._plan_slider, self._mpc, self.planner_settings)
+            plan = plan_path(x, remaining, self._plan_slider, self._mpc, settings)
         self._plan_first_goal = self.current
         self.plan, self.tracker = plan, PathTracker(plan)
         self._progress = deque()  # (t, tau) over the last STALL_S, for the stall test
@@ -372,6 +377,7 @@ STALL_S = 0.6  # s without progress along the nominal that count as stalled
 # box's cone is ~0.7 of the uniform one: the default plan's 0.6 then uses 0.86 of it, which tracks; with
 # mu_p 30 % low too, it uses 1.2 and cannot)
 MAX_CONE_USE = 1.0
+ADAPTED_TURN_FRACTION = 0.85  # the turns of a plan made with the adapted (identified) model
 
 
 @dataclass(eq=False)

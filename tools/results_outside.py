@@ -1,0 +1,155 @@
+"""The closed loops outside the controller's model, as a generated table.
+
+    python tools/results_outside.py --out docs/results/outside_the_model.md [--workers 2]
+        [--sweep DIR ...]
+
+Runs line, the paper's targets, the default poses and the circle track on six plants (the model
+itself; the model's plant with c = 0.047 m; the exact limit surface over uniform and corner
+support; MuJoCo over uniform and corner support), each with the online estimate of c off and on
+(``[adapt] estimate_c``), the controller's model always the paper's (c = 0.0344 m).  ``--sweep``
+adds the aggregate of sweeps made with ``python -m pushslider_cg.sweep`` (their design.json names
+how).  Everything in the file is computed; nothing is typed by hand.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from datetime import date
+from pathlib import Path
+
+PLANTS = {
+    "model (the controller's own)": {},
+    "quasi-static, c = 0.047 m": {"c": 0.047},
+    "exact limit surface, uniform": {"limit_surface": "exact", "support": "uniform"},
+    "exact limit surface, corners": {"limit_surface": "exact", "support": "corners"},
+    "MuJoCo, uniform": {"engine": "mujoco", "support": "uniform"},
+    "MuJoCo, corners": {"engine": "mujoco", "support": "corners"},
+}
+SCENARIOS = {"line": {}, "targets": {}, "poses": {}, "track": {"reference": "circle"}}
+
+
+def one(task):
+    scenario, plant_name, adapt = task
+    from pushslider_cg import config
+    from pushslider_cg.simulation.plants import make_plant
+    from pushslider_cg.simulation.simulate import run_closed_loop, summarize
+
+    cfg = config.RunConfig(scenario_name=scenario, plant=dict(PLANTS[plant_name]), scenario=dict(SCENARIOS[scenario]),
+                           adapt={"estimate_c": adapt}).validate()
+    ctrl = config.make_controller(cfg)
+    sc = cfg.make_scenario()
+    t0 = time.perf_counter()
+    log = run_closed_loop(sc, ctrl, make_plant(cfg.plant_params(), cfg.plant_settings()), cfg.plant_substeps())
+    s = summarize(log, sc, "fom", "osqp")
+    row = {"scenario": scenario, "plant": plant_name, "adapt": adapt, "success": s["success"],
+           "wall_s": time.perf_counter() - t0, "c_final_mm": ctrl.report()["c_final_m"] * 1e3 if adapt else None,
+           "unmet": "; ".join(s.get("success_unmet") or [])}
+    if scenario in ("targets", "poses"):
+        goals = s["goals"]
+        row["reached"] = f"{sum(g['reached'] for g in goals)}/{len(goals)}"
+        errs = [g["position_error_m"] for g in goals if g.get("reached")]
+        row["detail"] = (f"max {max(errs) * 1e3:.2f} mm" if errs else "-") + (
+            f", last goal at {s['time_s']:.1f} s" if s["success"] else "")
+        if scenario == "poses":
+            angs = [g["angle_error_deg"] for g in goals if g.get("reached") and g.get("angle_error_deg") is not None]
+            if angs:
+                row["detail"] += f", max {max(angs):.2f} deg"
+    elif scenario == "line":
+        e = s["final_error"]
+        row["reached"] = "-"
+        settle = s.get("settle_time_s")
+        row["detail"] = (f"final |y| {abs(e['y']) * 1e3:.2f} mm, |theta| {abs(e['theta_deg']):.2f} deg"
+                         + (f", settled {settle:.2f} s after the push" if settle is not None else ""))
+    else:
+        e = s["error_vs_reference"]
+        row["reached"] = "-"
+        row["detail"] = f"RMS {e['rms_m'] * 1e3:.2f} mm, max {e['max_m'] * 1e3:.2f} mm after 2 s"
+    return row
+
+
+def table(rows) -> list[str]:
+    out = ["| scenario | plant | estimate c | success | goals | result | c at the end |",
+           "| --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        c = f"{r['c_final_mm']:.1f} mm" if r["c_final_mm"] is not None else "-"
+        res = r["detail"] + ("" if r["success"] else f" ({r['unmet']})" if r["unmet"] else "")
+        out.append(f"| {r['scenario']} | {r['plant']} | {'on' if r['adapt'] else 'off'} | "
+                   f"{'yes' if r['success'] else '**no**'} | {r['reached']} | {res} | {c} |")
+    return out
+
+
+def sweep_block(d: Path) -> list[str]:
+    agg = json.loads((d / "aggregate.json").read_text())
+    design = json.loads((d / "design.json").read_text())
+    plant = design.get("base_config", {}).get("plant", {})
+    what = (f"{design.get('runs')} runs, seed {design.get('seed')}, plant engine {plant.get('engine')}, "
+            f"limit surface {plant.get('limit_surface')}, supports {design.get('supports')}, mu_p +-"
+            f"{design.get('mu_p_mismatch')}, m +-{design.get('m_mismatch')}, perturbation {design.get('perturb_max')}")
+    s = agg["success"]
+    lines = [f"- `{d.name}`: {what}: success {s['count']} / {agg['runs']} "
+             f"(95 % interval {100 * s['ci95'][0]:.1f}-{100 * s['ci95'][1]:.1f} %); stops {agg.get('stop_codes')}"]
+    by = {}
+    for row in _rows(d):
+        key = row.get("plant_support") or "-"
+        ok, n = by.get(key, (0, 0))
+        by[key] = (ok + (row["success"] == "True"), n + 1)
+    if by:
+        lines.append("  - by support: " + ", ".join(f"{k} {ok} / {n}" for k, (ok, n) in sorted(by.items())))
+    return lines
+
+
+def _rows(d: Path):
+    import csv
+
+    with (d / "runs.csv").open(newline="") as f:
+        yield from csv.DictReader(f)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", type=Path)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--sweep", type=Path, action="append", default=[])
+    a = ap.parse_args(argv)
+    if a.workers < 1:
+        print("error: --workers must be >= 1", file=sys.stderr)
+        return 2
+    for d in a.sweep:
+        if not (d / "aggregate.json").is_file():
+            print(f"error: --sweep {str(d)!r} has no aggregate.json", file=sys.stderr)
+            return 2
+    tasks = [(sc, p, ad) for sc in SCENARIOS for p in PLANTS for ad in (False, True)]
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(a.workers) as ex:
+        rows = list(ex.map(one, tasks))
+    import mujoco
+
+    lines = ["# Outside the model: closed loops on plants the controller was not derived from", "",
+             "Generated by `python tools/results_outside.py --out docs/results/outside_the_model.md"
+             + "".join(f" --sweep {d}" for d in a.sweep) + "`; do not edit by hand.",
+             f"{date.today().isoformat()}, Python {platform.python_version()}, MuJoCo {mujoco.__version__}, "
+             f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s. The controller's model is the paper's slider "
+             "(c = 34.4 mm, mu_p 0.3) in every row; the scenarios are the run command's defaults.", ""]
+    lines += table(rows)
+    on = [r for r in rows if r["adapt"]]
+    off = [r for r in rows if not r["adapt"]]
+    lines += ["", f"Success: {sum(r['success'] for r in off)} / {len(off)} runs without the estimate of c, "
+              f"{sum(r['success'] for r in on)} / {len(on)} with it."]
+    if a.sweep:
+        lines += ["", "## Sweeps", ""]
+        for d in a.sweep:
+            lines += sweep_block(d)
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if a.out:
+        a.out.parent.mkdir(parents=True, exist_ok=True)
+        a.out.write_text(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
