@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .mpc.adaptation import AdaptiveController
 from .mpc.fom import FOMController
 from .dynamics.params import MPCSettings, SliderParams
 from .simulation.plant import Plant
@@ -290,7 +291,9 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
             label, st = _solver_settings(solver, settings)
             progress(f"[{sc}] timing fom-{label} ...")
             r = reps if solver != "clarabel" else 1
-            rows, u0s[label] = bench_fom(f"fom-{label}", lambda st=st: FOMController(slider, st), states, r, warmup)
+            make = (lambda st=st: FOMController(slider, st)) if solver != "osqp-adapt" else (
+                lambda st=st: AdaptiveController(FOMController(slider, st)))  # the run's default: c estimated
+            rows, u0s[label] = bench_fom(f"fom-{label}", make, states, r, warmup)
             for row in rows:
                 row["scenario"] = sc
                 row["period_multiple"] = row["median_us"] * 1e-6 / settings.h if row["part"] == "tick" else None
@@ -361,8 +364,8 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
 
 
 def _solver_settings(solver: str, settings: MPCSettings):
-    if solver == "osqp":
-        return "osqp", settings
+    if solver in ("osqp", "osqp-adapt"):
+        return solver, settings
     if solver == "osqp-tight":
         return "osqp-tight", settings.with_(osqp_eps=1e-7)
     if solver == "osqp-loose":  # OSQP's default tolerances on the unit-scaled QP
@@ -408,6 +411,13 @@ def format_table(out: dict) -> str:
             lines.append(f"{r['scenario']}: miqp-c-2t vs miqp-bnb: same schedule on {share:.1f} % of the ticks "
                          f"({r['schedule_mismatches']} differ), |J_C - J_bnb| / J_bnb max "
                          f"{r['max_abs_rel_cost_diff']:.1e}, median {r['median_abs_rel_cost_diff']:.1e}")
+    for sc in sorted({r["scenario"] for r in out["results"]}):
+        tick = {r["name"]: r for r in out["results"] if r["scenario"] == sc and r["part"] == "tick"}
+        if "fom-osqp" in tick and "fom-osqp-adapt" in tick:
+            a, b = tick["fom-osqp-adapt"], tick["fom-osqp"]
+            lines.append(f"{sc}: the online estimate of c costs {a['median_us'] - b['median_us']:+.1f} us per tick "
+                         f"(fom-osqp-adapt / fom-osqp medians {a['median_us'] / b['median_us']:.3f}, p95 "
+                         f"{a['p95_us'] / b['p95_us']:.3f})")
     for r in out["ratios"]:
         k = r["speedup_vs_reference_median"]
         lines.append(f"{r['scenario']}: {r['name']} tick is "
@@ -415,7 +425,7 @@ def format_table(out: dict) -> str:
     return "\n".join(lines)
 
 
-BENCH_SOLVERS = ("osqp", "osqp-tight", "osqp-loose", "osqp-raw", "clarabel", "c", "miqp")
+BENCH_SOLVERS = ("osqp", "osqp-adapt", "osqp-tight", "osqp-loose", "osqp-raw", "clarabel", "c", "miqp")
 
 
 def main(argv=None) -> int:
@@ -425,7 +435,8 @@ def main(argv=None) -> int:
                                  formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     ap.add_argument("--scenarios", default="line,targets", help="comma-separated")
     ap.add_argument("--solvers", default=",".join(BENCH_SOLVERS),
-                    help="comma-separated: osqp (our defaults: eps 1e-5, polish, unit-scaled QP), "
+                    help="comma-separated: osqp (our defaults: eps 1e-5, polish, unit-scaled QP), osqp-adapt (the same "
+                         "with the online estimate of c, as run uses by default), "
                          "osqp-loose (OSQP's default tolerances: eps 1e-3, no polish, unit-scaled QP), "
                          "osqp-tight (eps 1e-7), osqp-raw (every OSQP default: also its Ruiz scaling), "
                          "clarabel, c (the whole tick in the generated C controller), "

@@ -62,7 +62,7 @@ def test_a_push_is_not_a_sample_and_no_push_is_no_information():
     x0 = np.array([0.0, 0.0, 0.0, 0.0])
     jumped = np.array([0.0015, 0.01, math.radians(15), 0.0])  # a scripted perturbation between ticks
     est.warmup_left = 0
-    assert est.update(x0, [0.05, 0.0], jumped) == model.c and est.skipped == 1
+    assert est.update(x0, [0.05, 0.01], jumped) == model.c and est.skipped == 1
     assert est.update(x0, [0.0, 0.02], x0 + [0, 0, 0.01, 0.0006]) == model.c and est.skipped == 2  # separation
 
 

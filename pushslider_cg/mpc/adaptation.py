@@ -106,6 +106,25 @@ class AdaptSettings:
         return settings_to_dict(self)
 
 
+def _rk4_map(f, h: float, substeps: int, n: int):
+    """One period of RK4 on the compiled hybrid dynamics ``f``, for n slider vectors at once:
+    (X0 (4, n) the same state in every column, u (2,), P (3, n)) -> X1 (4, n)."""
+    import casadi as ca
+
+    X, u, P = ca.MX.sym("X", 4, n), ca.MX.sym("u", 2), ca.MX.sym("P", 3, n)
+    fm = f.map(n)
+    U = ca.repmat(u, 1, n)
+    dt = h / substeps
+    x = X
+    for _ in range(substeps):
+        k1 = fm(x, U, P)[0]
+        k2 = fm(x + 0.5 * dt * k1, U, P)[0]
+        k3 = fm(x + 0.5 * dt * k2, U, P)[0]
+        k4 = fm(x + dt * k3, U, P)[0]
+        x = x + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return ca.Function("pscg_rk4_period", [X, u, P], [x])
+
+
 class CEstimator:
     """Recursive least squares on (log c, log mu_p) from one-period motions (the module docstring).
 
@@ -130,6 +149,7 @@ class CEstimator:
         self._f = (model or native.load()).buffered("pscg_hybrid")
         self._params = slider.vector()  # [c, mu_p, a]
         self.substeps = substeps
+        self._rk4 = native.Buffered(_rk4_map((model or native.load()).fn["pscg_hybrid"], h, substeps, 3))
         self.samples = 0
         self.skipped = 0
         self.warmup_left = s.warmup
@@ -196,26 +216,38 @@ class CEstimator:
         if u_prev.shape != (NU,) or x_prev.shape != (NX,) or x_now.shape != (NX,) or u_prev[0] <= 0.0:
             self.skipped += 1  # no push, no information (and separation is free of c and mu_p)
             return self.c
+        if abs(u_prev[1]) < 1e-6 * u_prev[0] and abs(x_prev[3]) < 1e-6 and abs(x_now[3]) < 1e-6:
+            return self.c  # a straight push at the centre: the motion does not depend on c or mu_p
         if self.warmup_left > 0:  # the start of a push: a dynamic transient the quasi-static model lacks
             self.warmup_left -= 1
             self.skipped += 1
             return self.c
         c, mu = self.c, self.mu_p
+        step = 1e-3
+        # one call: the period at (c, mu_p), (c (1 + step), mu_p) and (c, mu_p (1 + step))
+        rk = self._rk4
+        rk.args[0][:] = np.tile(x_prev, 3)
+        rk.args[1][:] = u_prev
+        P = rk.arg_mat[2]
+        P[:, :] = self._params[:, None]
+        P[0, :], P[1, :] = c, mu
+        P[0, 1] *= 1 + step
+        P[1, 2] *= 1 + step
+        X1 = rk()[0]
         meas = self._features(x_prev, x_now)
-        pred = self._features(x_prev, self.predict(x_prev, u_prev, c, mu))
+        pred = self._features(x_prev, X1[:, 0])
         r = meas - pred
         if not np.all(np.isfinite(r)) or np.abs(r).max() > s.outlier:
             self.skipped += 1
             return c
-        step = 1e-3
         sens = np.zeros((3, 2))  # d features / d (log c, log mu_p)
         if self.active[0]:
-            sens[:, 0] = (self._features(x_prev, self.predict(x_prev, u_prev, c * (1 + step), mu)) - pred) / step
+            sens[:, 0] = (self._features(x_prev, X1[:, 1]) - pred) / step
         # mu_p only from samples that slide in the plant or the model (the contact's drift over the
         # period above slide_min): a physics engine's micro-slip under a sticking contact is not the
         # Coulomb cone's edge, and read as one it would shrink mu_p
         if self.active[1] and max(abs(meas[2]), abs(pred[2])) * _LENGTH > s.slide_min:
-            sens[:, 1] = (self._features(x_prev, self.predict(x_prev, u_prev, c, mu * (1 + step))) - pred) / step
+            sens[:, 1] = (self._features(x_prev, X1[:, 2]) - pred) / step
         w = 1.0 / s.noise_std ** 2
         # forgetting pulls the information back towards the prior's, never below it, and the
         # estimate towards the prior's mean in proportion to what it removed
@@ -253,9 +285,11 @@ class AdaptiveController:
 
     def control(self, x0, Xs, Us):
         if self._last is not None:
-            self.estimator.update(self._last[0], self._last[1], x0)
             est = self.estimator
-            if (est.c, est.mu_p) != (self.inner.slider.c, self.inner.slider.mu_p):
+            est.update(self._last[0], self._last[1], x0)
+            m = self.inner.slider
+            # a change below 1e-4 (relative) moves no input measurably: the linearisation is not redone
+            if abs(est.c / m.c - 1.0) > 1e-4 or abs(est.mu_p / m.mu_p - 1.0) > 1e-4:
                 self.inner.set_model(est.model)
         res = self.inner.control(x0, Xs, Us)
         self._last = (np.array(x0, float), np.array(res.u, float))

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
 
 import numpy as np
 
@@ -341,11 +341,9 @@ class _GoalScenario(_ConfiguredStart):
         remaining = self.goals[self.current:]
         self._plan_slider = self._slider if self._model_now is None else self._model_now()
         self._cone_key = None
-        settings = self.planner_settings
-        if self._plan_slider is not self._slider and self._plan_slider != self._slider:
-            # an identified model needs less margin than a guessed one: its turns go closer to its cone
-            settings = replace(settings, turn_fraction=max(settings.turn_fraction, ADAPTED_TURN_FRACTION))
-        self._plan_settings = settings
+        # the same turn fraction of the adapted model's cone: at 0.85 the exact limit surface's sweep
+        # rose from 71 to 91 %, MuJoCo's fell from 71 to 56 % (the same 100 seeds)
+        settings = self._plan_settings = self.planner_settings
         # a replan runs inside a control tick with the same heading search as the first plan:
         # a search every 30 deg instead of 10 made the paper targets' route 39 % longer and
         # saved little (the bench_planner command measures both)
@@ -377,7 +375,6 @@ STALL_S = 0.6  # s without progress along the nominal that count as stalled
 # box's cone is ~0.7 of the uniform one: the default plan's 0.6 then uses 0.86 of it, which tracks; with
 # mu_p 30 % low too, it uses 1.2 and cannot)
 MAX_CONE_USE = 1.0
-ADAPTED_TURN_FRACTION = 0.85  # the turns of a plan made with the adapted (identified) model
 
 
 @dataclass(eq=False)
