@@ -30,6 +30,11 @@ _LAZY = {
     # the controller and the plant
     "FOMController": "mpc.fom", "ControlResult": "mpc.fom",
     "Plant": "simulation.plant", "StepResult": "simulation.plant",
+    # plants the controller was not derived from, and the online estimate of c
+    "make_plant": "simulation.plants", "PlantSettings": "simulation.plants",
+    "ExactPlant": "simulation.limit_surface", "MuJoCoPlant": "simulation.mujoco_plant",
+    "MuJoCoSettings": "simulation.mujoco_plant",
+    "AdaptiveController": "mpc.adaptation", "AdaptSettings": "mpc.adaptation",
     # the exact hybrid MPC (branch and bound over mode schedules, or Bonmin)
     "MIQPController": "miqp", "MIQPSettings": "miqp",
     # closed loop and metrics

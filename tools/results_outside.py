@@ -62,7 +62,7 @@ def one(task):
         e = s["final_error"]
         row["reached"] = "-"
         settle = s.get("settle_time_s")
-        row["detail"] = (f"final |y| {abs(e['y']) * 1e3:.2f} mm, |theta| {abs(e['theta_deg']):.2f} deg"
+        row["detail"] = (f"final abs(y) {abs(e['y']) * 1e3:.2f} mm, abs(theta) {abs(e['theta_deg']):.2f} deg"
                          + (f", settled {settle:.2f} s after the push" if settle is not None else ""))
     else:
         e = s["error_vs_reference"]
@@ -77,6 +77,7 @@ def table(rows) -> list[str]:
     for r in rows:
         c = f"{r['c_final_mm']:.1f} mm" if r["c_final_mm"] is not None else "-"
         res = r["detail"] + ("" if r["success"] else f" ({r['unmet']})" if r["unmet"] else "")
+        res = res.replace("|", "\\|")  # a table cell
         out.append(f"| {r['scenario']} | {r['plant']} | {'on' if r['adapt'] else 'off'} | "
                    f"{'yes' if r['success'] else '**no**'} | {r['reached']} | {res} | {c} |")
     return out
@@ -86,8 +87,10 @@ def sweep_block(d: Path) -> list[str]:
     agg = json.loads((d / "aggregate.json").read_text())
     design = json.loads((d / "design.json").read_text())
     plant = design.get("base_config", {}).get("plant", {})
-    what = (f"{design.get('runs')} runs, seed {design.get('seed')}, plant engine {plant.get('engine')}, "
-            f"limit surface {plant.get('limit_surface')}, supports {design.get('supports')}, mu_p +-"
+    engine = plant.get("engine")
+    engine += "" if engine == "mujoco" else f", limit surface {plant.get('limit_surface')}"
+    what = (f"{design.get('runs')} runs, seed {design.get('seed')}, plant engine {engine}, "
+            f"supports {design.get('supports')}, mu_p +-"
             f"{design.get('mu_p_mismatch')}, m +-{design.get('m_mismatch')}, perturbation {design.get('perturb_max')}")
     s = agg["success"]
     lines = [f"- `{d.name}`: {what}: success {s['count']} / {agg['runs']} "
