@@ -274,7 +274,7 @@ def test_python_api_messages_have_the_same_format():
 # ---------------------------------------------------------------------------------------------
 def test_bench_unknown_solver_lists_the_valid_ones():
     one_line_error(cli("bench", "--solvers", "foo,osq"), "unknown solvers 'foo', 'osq' (did you mean 'osqp'?)",
-                   "known solvers: osqp, osqp-tight, osqp-loose, osqp-raw, clarabel, c, miqp")
+                   "known solvers: osqp, osqp-adapt, osqp-tight, osqp-loose, osqp-raw, clarabel, c, miqp")
 
 
 def test_bench_help_shows_the_defaults():
