@@ -74,8 +74,9 @@ class _Run:
 
 
 def _title(summary: dict, what: str) -> str:
+    plant = f", plant: {summary['plant']}" if summary.get("plant") else ""
     return (f"{what} — scenario '{summary.get('scenario', '?')}', "
-            f"mode {summary.get('mode', '?')}, solver {summary.get('solver', '?')}")
+            f"mode {summary.get('mode', '?')}, solver {summary.get('solver', '?')}{plant}")
 
 
 def _new_figure(figsize, nrows=1, sharex=True, height_ratios=None):
