@@ -71,14 +71,14 @@ def test_ignored_sigint_solves_again(monkeypatch):
 M = [sys.executable, "-m"]
 COMMANDS = {
     "run": M + ["pushslider_cg.run", "--set", "scenario.duration=200", "--no-plots", "--quiet", "--out", "{out}"],
-    "sweep-processes": M + ["pushslider_cg.sweep", "--runs", "40", "--workers", "2", "--no-plots", "--quiet",
+    "sweep-processes": M + ["pushslider_cg.sweep", "--runs", "400", "--workers", "2", "--no-plots", "--quiet",
                             "--out", "{out}"],
-    "sweep-in-process": M + ["pushslider_cg.sweep", "--runs", "40", "--workers", "1", "--no-plots", "--quiet",
+    "sweep-in-process": M + ["pushslider_cg.sweep", "--runs", "400", "--workers", "1", "--no-plots", "--quiet",
                              "--out", "{out}"],
     "compare": M + ["pushslider_cg.compare", "--scenario", "both", "--every", "1", "--quiet"],
     "bench": M + ["pushslider_cg.bench", "--scenarios", "line", "--solvers", "osqp,clarabel", "--reps", "50"],
 }
-SLOW = {"sweep-dask": M + ["pushslider_cg.sweep", "--runs", "40", "--workers", "2", "--engine", "dask",
+SLOW = {"sweep-dask": M + ["pushslider_cg.sweep", "--runs", "400", "--workers", "2", "--engine", "dask",
                            "--no-plots", "--quiet", "--out", "{out}"]}
 
 
