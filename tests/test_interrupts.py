@@ -84,7 +84,10 @@ SLOW = {"sweep-dask": M + ["pushslider_cg.sweep", "--runs", "400", "--workers", 
 
 def _interrupt(cmd, tmp_path, after_s, group):
     cmd = [c.replace("{out}", str(tmp_path / "out")) for c in cmd]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    # SIGINT at its default in the child, as from a terminal: a test run started in the background
+    # (no job control) inherits SIGINT ignored, and Python then never raises KeyboardInterrupt
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     time.sleep(after_s)  # well into the work loop
     assert p.poll() is None, p.communicate()
     t0 = time.monotonic()
