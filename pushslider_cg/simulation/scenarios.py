@@ -341,8 +341,8 @@ class _GoalScenario(_ConfiguredStart):
         remaining = self.goals[self.current:]
         self._plan_slider = self._slider if self._model_now is None else self._model_now()
         self._cone_key = None
-        # the same turn fraction of the adapted model's cone: at 0.85 the exact limit surface's sweep
-        # rose from 71 to 91 %, MuJoCo's fell from 71 to 56 % (the same 100 seeds)
+        # the same turn fraction of the adapted model's cone: at 0.85 instead of 0.6 the exact limit
+        # surface's targets sweep fell from 98 to 91 %, MuJoCo's from 73 to 56 % (the same seeds)
         settings = self._plan_settings = self.planner_settings
         # a replan runs inside a control tick with the same heading search as the first plan:
         # a search every 30 deg instead of 10 made the paper targets' route 39 % longer and
