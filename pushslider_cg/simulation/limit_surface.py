@@ -198,15 +198,20 @@ class LimitSurface:
         X, Y, W = self._X, self._Y, self._W
         dX, dY = X - self._px, Y - py
         lo, hi = -math.inf, math.inf
-        w, step = float(w0), 1.0
-        g = 0.0
-        for _ in range(200):
+
+        def moment(w):
+            """Support speeds, unit velocities, 1 / speed, and the friction moment about the contact at omega w."""
             vx = cn - w * dY
             vy = ct + w * dX
             s = np.sqrt(vx * vx + vy * vy)
             inv = np.divide(1.0, s, out=np.zeros_like(s), where=s > _ZERO_SPEED)
             ux, uy = vx * inv, vy * inv
-            g = float(W @ (dX * uy - dY * ux))
+            return s, ux, uy, inv, float(W @ (dX * uy - dY * ux))
+
+        w, step = float(w0), 1.0
+        g = 0.0
+        for _ in range(200):
+            s, ux, uy, inv, g = moment(w)
             if g > 0:
                 hi = w
             elif g < 0:
@@ -230,12 +235,7 @@ class LimitSurface:
                 w = wn if lo <= wn <= hi else w
                 break
             w = wn
-        vx = cn - w * dY
-        vy = ct + w * dX
-        s = np.sqrt(vx * vx + vy * vy)
-        inv = np.divide(1.0, s, out=np.zeros_like(s), where=s > _ZERO_SPEED)
-        ux, uy = vx * inv, vy * inv
-        g = float(W @ (dX * uy - dY * ux))
+        s, ux, uy, inv, g = moment(w)
         gscale = float(W @ np.hypot(dX, dY))
         pivot = -1
         if abs(g) > 1e-9 * gscale or not np.all(s > _ZERO_SPEED):
