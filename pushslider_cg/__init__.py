@@ -51,6 +51,8 @@ _LAZY = {
     # the reference planner (targets / poses: reference = "path") and its tracker
     "plan_path": "planning.planner", "Plan": "planning.planner", "PlannerSettings": "planning.planner",
     "Goal": "planning.planner", "PlanningError": "planning.planner", "PathTracker": "planning.tracking",
+    # a run's figures and its animation, from a RunLog and its scenario or a run folder (matplotlib)
+    "plot_run": "report.run_files", "animate": "report.animation",
 }
 _RENAMED = {"load_config": "load"}  # public name -> name in its module
 

@@ -25,6 +25,13 @@ meaningful relative gap and are counted as "trivial" instead.
 ``--closed-loop`` instead runs the scenario twice, under FOM and under the MIQP (bnb), and
 reports the closed-loop difference: the accumulated stage cost, final errors, settle time,
 target times and the tick times.
+
+Every scenario with a nominal can be compared (line, targets, poses, track; "both" is line and
+targets).  Each runs as the paper ran it (``scenarios.PAPER_SETTINGS``: targets and poses
+straight to each goal), under the same layers as ``run``: ``--config FILE`` and ``--set
+SECTION.KEY=VALUE`` ([scenario], [plant], [model], [mpc], [disturbance], [miqp]; the loop is
+the plain FOM, so [adapt] does not apply), then this command's options (--duration, --loop-N,
+--N, --blocks, --solver ...) on top.
 """
 from __future__ import annotations
 
@@ -35,11 +42,19 @@ import time
 
 import numpy as np
 
+from pathlib import Path
+
 from .mpc.families import family_set, schedule_label
 from .dynamics.params import MPCSettings, SliderParams
+from .report.outputs import command_record
+from .simulation.scenarios import SCENARIOS
+
+SCENARIO_CHOICES = (*SCENARIOS, "both")  # every scenario has a nominal; both = line and targets
 
 EXAMPLES = """\
 examples:
+  python -m pushslider_cg.compare --scenario poses --set plant.mu_p=0.25 --every 10
+  python -m pushslider_cg.compare --scenario track --config my.toml --every 20 --N 10
   python -m pushslider_cg.compare --scenario both --every 4 --check-against bonmin --json agree.json
   python -m pushslider_cg.compare --scenario both --closed-loop --json closed.json
   python -m pushslider_cg.compare --scenario line --every 5 --json line_gap.json
@@ -51,11 +66,13 @@ examples:
 class _Recorder:
     """Wraps the loop's controller; keeps (tick, t, x, nominal of the MIQP's horizon) every
     `every` ticks.  The nominal is built by the scenario at the tick itself (for targets it
-    depends on the current target)."""
+    depends on the current target); when the MIQP's horizon is the loop's, it is the loop's own
+    nominal of the tick, so a planned reference is not projected twice."""
 
     def __init__(self, inner, scenario, N: int, every: int):
         self.inner, self.scenario, self.N, self.every = inner, scenario, N, every
         self.settings = inner.settings
+        self.slider = getattr(inner, "slider", None)  # a planned reference respects the model (run_closed_loop)
         self.k = 0
         self.samples: list = []
 
@@ -63,13 +80,70 @@ class _Recorder:
         k, h = self.k, self.settings.h
         self.k += 1
         if k % self.every == 0:
-            Xm, Um = self.scenario.nominal(k * h, x, self.N, h)
+            if np.shape(Us)[1] == self.N:
+                Xm, Um = np.array(Xs, float), np.array(Us, float)
+            else:
+                Xm, Um = self.scenario.nominal(k * h, x, self.N, h)
             self.samples.append((k, k * h, np.array(x, float), Xm, Um))
         return self.inner.control(x, Xs, Us)
 
 
-def _mpc_settings(scenario: str, loop_N: int | None) -> MPCSettings:
-    s = MPCSettings(v_t_max=0.3) if scenario == "targets" else MPCSettings()
+class SetupError(ValueError):
+    """A scenario that cannot be run as configured (no feasible plan): one line, exit 2."""
+
+
+def compare_config(name: str, config_path=None, overrides=(), duration: float | None = None):
+    """The configuration compare runs scenario ``name`` under: the paper's experiment
+    (PAPER_SETTINGS) below the --config / --set layers, --duration on top; validated
+    (ValueError naming the setting)."""
+    from . import config as config_mod
+    from .simulation.scenarios import PAPER_SETTINGS
+
+    cfg = config_mod.load(config_path, list(overrides), scenario=name, mode="fom")
+    if cfg.adapt:
+        raise ValueError(f"compare runs the plain FOM (the paper's controller): [adapt] does not apply, "
+                         f"got {', '.join('adapt.' + k for k in cfg.adapt)}")
+    cfg.scenario = {**PAPER_SETTINGS.get(name, {}), **cfg.scenario}
+    if duration:
+        cfg.scenario["duration"] = duration
+    return cfg.validate()
+
+
+def _plant_and_model(cfg, slider: SliderParams | None):
+    """(plant, substeps, model, disturbance) of a configuration; ``slider`` (the Python API's
+    argument) is then both the plant's and the model's slider, as before the configuration."""
+    from .simulation.plants import make_plant
+
+    ps = cfg.plant_settings()
+    model = slider or cfg.model_params()
+    return make_plant(slider or cfg.plant_params(), ps), ps.substeps, model, cfg.disturbance_settings()
+
+
+def _scenario(cfg, duration: float | None):
+    """A fresh scenario of the configuration (its own goals, plan and log), --duration on top."""
+    from .simulation.scenarios import make_scenario
+
+    return make_scenario(cfg.scenario_name, **{**cfg.scenario, **({"duration": duration} if duration else {})})
+
+
+def _plan(scenario, model, settings, progress) -> None:
+    """Plan a planned reference (targets / poses "path", track) before the loop; SetupError
+    (one line) when there is no feasible route."""
+    from .simulation.track import plan_before_run
+
+    try:
+        notes = plan_before_run(scenario, model, settings)
+    except ValueError as e:
+        raise SetupError(f"{scenario.name}: {e}") from None
+    for line in notes:
+        if progress:
+            progress(line)
+
+
+def _mpc_settings(cfg, loop_N: int | None) -> MPCSettings:
+    """The loop's MPC settings: the configuration's (line: the paper's; targets, poses: v_t up to
+    0.3 m/s), with --loop-N."""
+    s = cfg.mpc_settings()
     return s.with_(N=loop_N) if loop_N else s
 
 
@@ -104,21 +178,22 @@ def _status_word(status: str, ok: bool) -> str:
 
 def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, loop_N: int | None = None,
                      slider: SliderParams | None = None, duration: float | None = None, j_floor: float = 1e-9,
-                     check_against: str | None = None, progress=None) -> dict:
+                     check_against: str | None = None, progress=None, cfg=None) -> dict:
+    """The per-tick comparison on scenario ``name``; ``cfg`` (``compare_config``) its configuration,
+    default the paper's experiment."""
     from dataclasses import replace
 
     from .mpc.families import paper_families
     from .mpc.fom import FOMController
     from .miqp import MIQPController
-    from .simulation.plant import Plant
-    from .simulation.scenarios import paper_experiment
     from .simulation.simulate import run_closed_loop
     from .mpc.solvers import make_solver
 
-    slider = slider or SliderParams()
-    base = _mpc_settings(name, loop_N)
-    kw = {"duration": duration} if duration else {}
-    scenario = paper_experiment(name, **kw)  # the paper's runs (targets: straight to each target)
+    cfg = cfg or compare_config(name)
+    plant, substeps, slider, disturbance = _plant_and_model(cfg, slider)
+    base = _mpc_settings(cfg, loop_N)
+    scenario = _scenario(cfg, duration)
+    _plan(scenario, slider, base, progress)
     mc = MIQPController(slider=slider, settings=base, miqp=miqp_settings)
     ref = None
     if check_against == "bonmin":
@@ -133,7 +208,7 @@ def compare_scenario(name: str, *, miqp_settings, sets: list[str], every: int, l
     loop = FOMController(slider, base)
     rec = _Recorder(loop, scenario, N, every)
     t0 = time.perf_counter()
-    log = run_closed_loop(scenario, rec, Plant(slider))
+    log = run_closed_loop(scenario, rec, plant, substeps, disturbance=disturbance)
     loop_s = time.perf_counter() - t0
     if progress:
         progress(f"{name}: FOM closed loop (N = {base.N}) {len(log.ticks)} ticks in {loop_s:.1f} s "
@@ -305,6 +380,7 @@ class _StageCost:
 
     def __init__(self, inner):
         self.inner, self.settings = inner, inner.settings
+        self.slider = getattr(inner, "slider", None)  # a planned reference respects the model (run_closed_loop)
         self.Q, self.R = np.array(inner.settings.Q, float), np.array(inner.settings.R, float)
         self.total = 0.0
 
@@ -316,25 +392,25 @@ class _StageCost:
 
 
 def closed_loop(name: str, *, miqp_settings, loop_N: int | None = None, duration: float | None = None,
-                slider: SliderParams | None = None, progress=None) -> dict:
-    """FOM and the MIQP, each in closed loop on the same scenario: the difference."""
+                slider: SliderParams | None = None, progress=None, cfg=None) -> dict:
+    """FOM and the MIQP, each in closed loop on the same scenario: the difference.  ``cfg``
+    (``compare_config``): the scenario's configuration, default the paper's experiment."""
     from .mpc.fom import FOMController
     from .miqp import MIQPController
-    from .simulation.plant import Plant
-    from .simulation.scenarios import paper_experiment
     from .simulation.simulate import run_closed_loop, summarize
 
-    slider = slider or SliderParams()
-    base = _mpc_settings(name, loop_N)
-    kw = {"duration": duration} if duration else {}
+    cfg = cfg or compare_config(name)
+    base = _mpc_settings(cfg, loop_N)
     out = {"scenario": name}
     for mode in ("fom", "miqp"):
-        scenario = paper_experiment(name, **kw)
-        ctrl = FOMController(slider, base) if mode == "fom" else MIQPController(slider=slider, settings=base,
-                                                                                 miqp=miqp_settings)
+        plant, substeps, slider_m, disturbance = _plant_and_model(cfg, slider)  # a fresh plant per loop
+        scenario = _scenario(cfg, duration)
+        _plan(scenario, slider_m, base, progress if mode == "fom" else None)
+        ctrl = FOMController(slider_m, base) if mode == "fom" else MIQPController(slider=slider_m, settings=base,
+                                                                                   miqp=miqp_settings)
         wrapped = _StageCost(ctrl)
         t0 = time.perf_counter()
-        log = run_closed_loop(scenario, wrapped, Plant(slider))
+        log = run_closed_loop(scenario, wrapped, plant, substeps, disturbance=disturbance)
         wall = time.perf_counter() - t0
         label = "osqp" if mode == "fom" else miqp_settings.solver
         sm = summarize(log, scenario, mode, label)
@@ -385,13 +461,20 @@ def format_closed_loop(res: dict) -> str:
 def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="python -m pushslider_cg.compare", description=__doc__.splitlines()[0].split(": ", 1)[1],
                                  epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--scenario", default="line", choices=["line", "targets", "both"])
+    ap.add_argument("--scenario", default=None, metavar="|".join(SCENARIO_CHOICES),
+                    help="a scenario with a nominal, or both (line and targets); default: [run] scenario of "
+                         "--config, else line")
+    ap.add_argument("--config", type=Path, default=None,
+                    help="TOML file as for pushslider_cg.run ([scenario] [plant] [model] [mpc] [disturbance] [miqp])")
+    ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
+                    help="override one setting (repeatable), e.g. --set plant.mu_p=0.25 --set scenario.duration=3")
     ap.add_argument("--every", type=int, default=5, help="sample every k-th tick of the FOM loop (default 5)")
     ap.add_argument("--families", default="paper,k5", help="comma-separated family sets (default paper,k5)")
     ap.add_argument("--N", type=int, default=None, help="MIQP (and comparison) horizon (default: the loop's, 35)")
     ap.add_argument("--blocks", default=None,
                     help="mode blocks, e.g. 1,1,1,1,1,5, 'none' (one per step) or 'auto' (default: [1, 1, N-2])")
-    ap.add_argument("--solver", default="bnb", choices=["bnb", "bonmin"], help="MIQP solver (default bnb)")
+    ap.add_argument("--solver", default=None, choices=["bnb", "bonmin"],
+                    help="MIQP solver (default: miqp.solver of the configuration, bnb)")
     ap.add_argument("--check-against", default=None, choices=["bonmin"],
                     help="also solve every sampled tick with Bonmin and compare the optima")
     ap.add_argument("--closed-loop", action="store_true",
@@ -419,13 +502,29 @@ def main(argv=None) -> int:
         except ValueError as e:
             print(f"error: {e}", file=sys.stderr)
             return 2
+    try:  # this command's numbers, then the --config / --set layers of every scenario compared
+        from .user_input import check_option
+
+        if args.every < 1:
+            raise ValueError(f"--every must be >= 1, got {args.every}")
+        check_option("--loop-N", args.loop_N, 1)
+        check_option("--duration", args.duration, 0, strict=True)
+        check_option("--j-floor", args.j_floor, 0)
+        names = scenario_names(args.scenario, args.config)
+        cfgs = {name: compare_config(name, args.config, args.overrides, args.duration) for name in names}
+    except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    layer_miqp = dict(cfgs[names[0]].miqp)  # [miqp] of the layers: the same for every scenario
+    if args.solver is None:
+        args.solver = layer_miqp.get("solver", "bnb")
     if args.solver == "bonmin" or args.check_against == "bonmin":
         try:
             miqp.require_bonmin()
         except RuntimeError as e:
             print(f"error: {e}", file=sys.stderr)
             return 1
-    d = {}
+    d = layer_miqp  # the layers' [miqp], then this command's options on top
     if args.N is not None:
         d["N"] = args.N
     if args.blocks is not None:
@@ -449,15 +548,8 @@ def main(argv=None) -> int:
         ms = miqp.MIQPSettings.from_dict(d)
         for s in sets:
             family_set(s, 10)
-        if args.every < 1:
-            raise ValueError(f"--every must be >= 1, got {args.every}")
-        from .user_input import check_option
-
-        check_option("--loop-N", args.loop_N, 1)
-        check_option("--duration", args.duration, 0, strict=True)
-        check_option("--j-floor", args.j_floor, 0)
         try:  # --blocks against the horizon the MIQP gets
-            ms.block_lengths(ms.N or args.loop_N or MPCSettings().N)
+            ms.block_lengths(ms.N or _mpc_settings(cfgs[names[0]], args.loop_N).N)
         except ValueError as e:
             raise ValueError(f"--blocks: {e}") from None
         from .dynamics import native
@@ -466,32 +558,63 @@ def main(argv=None) -> int:
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    names = ["line", "targets"] if args.scenario == "both" else [args.scenario]
     prog = None if args.quiet else (lambda msg: print(msg, file=sys.stderr, flush=True))
     results = {}
     try:
         for name in names:
             if args.closed_loop:
-                res = closed_loop(name, miqp_settings=ms, loop_N=args.loop_N, duration=args.duration, progress=prog)
+                res = closed_loop(name, miqp_settings=ms, loop_N=args.loop_N, duration=args.duration, progress=prog,
+                                  cfg=cfgs[name])
                 print(format_closed_loop(res))
             else:
                 res = compare_scenario(name, miqp_settings=ms, sets=sets, every=args.every, loop_N=args.loop_N,
                                        duration=args.duration, j_floor=args.j_floor,
-                                       check_against=args.check_against, progress=prog)
+                                       check_against=args.check_against, progress=prog, cfg=cfgs[name])
                 print(format_table(res, sets))
             results[name] = res
             print()
+    except SetupError as e:  # e.g. no feasible plan through the configured goals
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:  # Ctrl-C: one line, no traceback
         done = f" ({', '.join(results)}: printed above)" if results else ""
         print(f"interrupted (Ctrl-C): {len(results)} of {len(names)} scenarios compared{done}"
               + (f"; {args.json} not written" if args.json else ""), file=sys.stderr)
         return 130
     if args.json:
+        # how the comparison was asked, beside the scenarios' results (as run's summary.json)
+        results["command"] = command_record(argv, "pushslider_cg.compare")
+        results["settings_changed"] = {name: changed_from_paper(name, args) for name in names}
         with open(args.json, "w") as f:
             json.dump(results, f, indent=1, default=_json_default)
             f.write("\n")
         print(f"wrote {args.json}")
     return 0
+
+
+def scenario_names(choice: str | None, config_path) -> list[str]:
+    """The scenarios --scenario names (both: line and targets); none given: [run] scenario of
+    --config, else line.  ValueError naming an unknown one."""
+    from .user_input import check_choice
+
+    if choice is None:
+        from . import config as config_mod
+
+        choice = config_mod.load(config_path).scenario_name if config_path is not None else "line"
+    check_choice("scenario", choice, SCENARIO_CHOICES)
+    return ["line", "targets"] if choice == "both" else [choice]
+
+
+def changed_from_paper(name: str, args) -> dict:
+    """The settings of the --config / --set layers that differ from the paper's experiment
+    ``name`` (compare's default), as ``{"section.key": value}``."""
+    from . import config as config_mod
+    from .report.outputs import settings_changed
+
+    layers = config_mod.load(args.config, list(args.overrides), scenario=name, mode="fom")
+    given = {sec: getattr(layers, sec) for sec in config_mod.SECTIONS}
+    return settings_changed(compare_config(name, args.config, args.overrides, args.duration),
+                            defaults=compare_config(name), given=given)
 
 
 def _json_default(o):

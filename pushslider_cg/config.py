@@ -27,9 +27,10 @@ from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 from .mpc.adaptation import AdaptSettings
-from .simulation.disturbances import DisturbanceSettings
+from .simulation.disturbances import DisturbanceSettings, check_pushes_rate
 from .simulation.plants import PLANT_KEYS, PlantSettings, require_engine
 from .dynamics.params import SLIDER_KEYS, MPCSettings, SliderParams, settings_from_dict
+from .dynamics.ranges import Range, describe
 from .simulation.scenarios import SCENARIO_KEYS, SCENARIOS, key_hints, make_scenario
 from .user_input import check_choice, check_known, read_text_file
 
@@ -72,7 +73,8 @@ class RunConfig:
         return make_scenario(self.scenario_name, **self.scenario)
 
     def plant_params(self) -> SliderParams:
-        return SliderParams.from_dict({k: v for k, v in self.plant.items() if k not in PLANT_KEYS}, "plant")
+        d = {k: v for k, v in self.plant.items() if k not in PLANT_KEYS}
+        return SliderParams.from_dict(check_slider_ranges(d, "plant"), "plant")
 
     def plant_settings(self) -> PlantSettings:
         return PlantSettings.from_dict({k: v for k, v in self.plant.items() if k in PLANT_KEYS}, "plant")
@@ -81,7 +83,7 @@ class RunConfig:
         return self.plant_settings().substeps
 
     def model_params(self) -> SliderParams:
-        return SliderParams.from_dict(self.model, "model")
+        return SliderParams.from_dict(check_slider_ranges(self.model, "model"), "model")
 
     def mpc_settings(self) -> MPCSettings:
         d = dict(_SCENARIO_MPC_DEFAULTS.get(self.scenario_name, {}))
@@ -112,7 +114,7 @@ class RunConfig:
 
             ms = MIQPSettings.from_dict(self.miqp)
             ms.block_lengths(ms.N or mpc.N)  # miqp.blocks against the horizon the MIQP gets
-        _check_consistent(sc, plant, model, mpc)
+        _check_consistent(sc, plant, model, mpc, self.disturbance_settings())
         return self
 
     def resolved(self) -> dict:
@@ -136,10 +138,12 @@ class RunConfig:
         return resolved_to_toml(self.resolved())
 
 
-def make_controller(cfg: RunConfig):
+def make_controller(cfg: RunConfig, slider: SliderParams | None = None, settings: MPCSettings | None = None):
     """The controller the configuration names: the FOM (with the online estimate of c unless
-    [adapt] c = false) or the MIQP."""
-    slider, settings = cfg.model_params(), cfg.mpc_settings()
+    [adapt] c = false) or the MIQP; ``slider`` / ``settings`` replace the configuration's model
+    and MPC settings (one face's, in a face-switching run)."""
+    slider = slider or cfg.model_params()
+    settings = settings or cfg.mpc_settings()
     if cfg.mode == "fom":
         from .mpc.fom import FOMController
 
@@ -240,7 +244,49 @@ def resolved_to_toml(resolved: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def _check_consistent(sc, plant: SliderParams, model: SliderParams, mpc: MPCSettings) -> None:
+# The slider's ranges ([plant] / [model]): a 5 mm to 2 m footprint, friction coefficients a table
+# could have, a gram to a tonne, gravity from a small moon to 10 g.  (SliderParams' own validation
+# is another change's; they sit here until they move into its __post_init__.)
+SLIDER_RANGES = {"mu_p": Range(0.01, 2.0), "mu_g": Range(0.01, 2.0), "m": Range(0.001, 1000.0, "kg"),
+                 "a": Range(0.005, 2.0, "m"), "b": Range(0.005, 2.0, "m"), "g": Range(0.1, 100.0, "m/s^2"),
+                 "c": Range(1e-4, 2.0, "m"), "scale": Range(0.001, 1.0, "m")}
+MAX_TICKS = 1_000_000  # control periods of one run (scenario.duration / mpc.h): ~17 min at 1 ms a tick
+
+
+def check_slider_ranges(d: dict, where: str) -> dict:
+    """``d`` (a [plant] / [model] section's slider keys) when each number lies in SLIDER_RANGES;
+    a value that is not a number is left to SliderParams' own message."""
+    for k, r in SLIDER_RANGES.items():
+        v = d.get(k)
+        if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0:
+            r.check(f"{where}.{k}", v)
+    return d
+
+
+def setting_ranges(scenario_name: str = "line") -> dict:
+    """Every numeric setting's range, per section, as text (for docs/configuration.md): the
+    RANGES tables next to each settings class's validation, then the rules between sections."""
+    from .miqp import MIQPSettings  # imported only when asked for
+    from .simulation.scenarios import MAX_PLAN_SAMPLES, LineScenario, PosesScenario, TargetsScenario
+    from .simulation.track import MAX_PLAN_STEPS, TrackScenario
+
+    scen = {"line": LineScenario, "targets": TargetsScenario, "poses": PosesScenario, "track": TrackScenario}
+    out = {"scenario": scen[scenario_name].RANGES, "plant": {**SLIDER_RANGES, **PlantSettings.RANGES},
+           "model": SLIDER_RANGES, "mpc": MPCSettings.RANGES, "adapt": AdaptSettings.RANGES,
+           "disturbance": DisturbanceSettings.RANGES, "miqp": MIQPSettings.RANGES}
+    keys = section_keys(scenario_name, with_miqp=True)
+    table = {sec: {k: describe(r) for k, r in body.items() if k in keys[sec]} for sec, body in out.items()}
+    table["between sections"] = {
+        "mpc.v_n_min": "<= mpc.v_n_max", "mpc.p_y_max": "<= model.b / 2",
+        "scenario.x0[3]": "|p_y| <= plant.b / 2",
+        "scenario.velocity": "in [mpc.v_n_min, mpc.v_n_max] (track: scenario.speed <= 0.9 mpc.v_n_max)",
+        "scenario.duration": f"in [mpc.h, {MAX_TICKS:,} mpc.h]", "disturbance.pushes_rate_hz": "<= 1 / mpc.h",
+        "targets / poses": f"the plan's duration bound <= {MAX_PLAN_SAMPLES:,} mpc.h (scenarios.check_with)",
+        "track": f"the planned part of the reference <= {MAX_PLAN_STEPS:,} mpc.h (track.check_with)"}
+    return table
+
+
+def _check_consistent(sc, plant: SliderParams, model: SliderParams, mpc: MPCSettings, disturbance=None) -> None:
     """The checks that need two sections at once."""
     if mpc.p_y_max > 0.5 * model.b:
         raise ValueError(f"mpc.p_y_max ({mpc.p_y_max} m) lies beyond the face: it must be <= model.b / 2 "
@@ -260,6 +306,11 @@ def _check_consistent(sc, plant: SliderParams, model: SliderParams, mpc: MPCSett
     if sc.duration < mpc.h:
         raise ValueError(f"scenario.duration ({sc.duration} s) must be at least one control period "
                          f"mpc.h = {mpc.h} s")
+    if sc.duration > MAX_TICKS * mpc.h:
+        raise ValueError(f"scenario.duration ({sc.duration:g} s) must be at most {MAX_TICKS:,} control periods "
+                         f"of mpc.h = {mpc.h:g} s ({MAX_TICKS * mpc.h:g} s); raise mpc.h or shorten the run")
+    if disturbance is not None:
+        check_pushes_rate(disturbance.pushes_rate_hz, mpc.h)
 
 
 def _plain(v):

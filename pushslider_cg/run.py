@@ -16,6 +16,7 @@ from pathlib import Path
 from . import config as config_mod
 from . import user_input
 from .dynamics.params import SOLVERS
+from .report.outputs import claim_output_dir, command_record, settings_changed
 from .report.progress import ProgressBar
 from .simulation.scenarios import SCENARIOS
 
@@ -45,12 +46,18 @@ def build_parser() -> argparse.ArgumentParser:
     ap.add_argument("--set", dest="overrides", action="append", default=[], metavar="SECTION.KEY=VALUE",
                     help="override one setting (repeatable), e.g. --set mpc.N=20 --set plant.mu_p=0.25")
     ap.add_argument("--out", type=Path, default=None,
-                    help="output folder (default runs/<scenario>-<mode>-<solver>, e.g. runs/line-fom-osqp)")
+                    help="output folder (default runs/<scenario>-<mode>-<solver>, e.g. runs/line-fom-osqp, or "
+                         "the first free of runs/line-fom-osqp-2, -3, ... when it holds an earlier run)")
+    ap.add_argument("--overwrite", action="store_true",
+                    help="write into an --out folder that already holds files (default: refused)")
     ap.add_argument("--print-config", nargs="?", const="toml", default=None, choices=("toml", "json"),
                     metavar="toml|json",
                     help="print every setting in force and exit: as TOML (default; --config reads it back) "
                          "or as JSON (the record in summary.json)")
     ap.add_argument("--no-plots", "--no-plot", dest="no_plots", action="store_true", help="skip the PNG plots")
+    from .report.animation import AnimateOption  # checks the name, matplotlib and ffmpeg as it is read
+
+    ap.add_argument("--animate", action=AnimateOption, default=None)
     ap.add_argument("--quiet", action="store_true", help="no progress bar")
     return ap
 
@@ -231,19 +238,35 @@ def main(argv=None) -> int:
     try:
         cfg = config_mod.load(args.config, args.overrides, scenario=args.scenario, mode=args.mode, solver=args.solver)
         if args.print_config:
-            return _print_config(cfg, args.print_config)
+            text = _config_text(cfg, args.print_config)  # all of it, before one byte is printed
+    except ValueError as e:
+        # --print-config > all.toml: the shell has made all.toml already; say that it stays empty
+        nothing = "; nothing was printed" if args.print_config else ""
+        print(f"error: {e}{nothing}", file=sys.stderr)
+        return 2
+    if args.print_config:
+        return _print_config(text)
+    try:
         from .dynamics import native
 
         native.check_cache()  # an unsafe build folder: one line, exit 2, before anything is made
-        out = user_input.check_output_dir(args.out or default_out(cfg), "--out")
+        claimed = claim_output_dir(args.out, default_out(cfg), args.overwrite)
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    return _run(cfg, args, out)
+    record = {"command": command_record(argv, "pushslider_cg.run"), "settings_changed": settings_changed(cfg)}
+    try:
+        return _run(cfg, args, claimed, record)
+    finally:
+        claimed.release()
 
 
-def _print_config(cfg, fmt: str) -> int:
-    text = cfg.to_toml() if fmt == "toml" else json.dumps(cfg.resolved(), indent=2) + "\n"
+def _config_text(cfg, fmt: str) -> str:
+    """Every setting in force as TOML or JSON; ValueError (nothing printed yet) on any that cannot be written."""
+    return cfg.to_toml() if fmt == "toml" else json.dumps(cfg.resolved(), indent=2) + "\n"
+
+
+def _print_config(text: str) -> int:
     try:
         sys.stdout.write(text)
         sys.stdout.flush()
@@ -252,7 +275,8 @@ def _print_config(cfg, fmt: str) -> int:
     return 0
 
 
-def _run(cfg, args, out: Path) -> int:
+def _run(cfg, args, claimed, record: dict) -> int:
+    out = claimed.path
     from .simulation.plants import make_plant
     from .simulation.simulate import run_closed_loop, summarize, tick_count
 
@@ -285,8 +309,16 @@ def _run(cfg, args, out: Path) -> int:
         print(line, file=sys.stderr)
     plant_settings = cfg.plant_settings()
     plant = make_plant(plant_params, plant_settings)
+    if getattr(scenario, "planner", None) == "faces":  # one controller and plant per face (face_switching.py)
+        from .dynamics.geometry import shape_of
+        from .simulation.face_switching import face_loop
+
+        controller, plant = face_loop(scenario, lambda s, m: make_controller(cfg, s, m),
+                                      lambda p: make_plant(p, plant_settings), cfg.model_params(), plant_params,
+                                      settings, shape_of)
     print(f"{cfg.scenario_name} scenario, {cfg.mode} controller ({settings.solver}), N = {settings.N}, "
-          f"h = {settings.h} s, plant: {plant_settings.label}; writing to {out}/", file=sys.stderr)
+          f"h = {settings.h} s, plant: {plant_settings.label}; writing to {out}/"
+          + (f" ({claimed.note})" if claimed.note else ""), file=sys.stderr)
     progress = Progress(f"{cfg.scenario_name}/{cfg.mode}", enabled=not args.quiet)
     try:
         log = run_closed_loop(scenario, controller, plant, plant_settings.substeps, progress,
@@ -313,11 +345,16 @@ def _run(cfg, args, out: Path) -> int:
         summary["miqp_proven"] = controller.miqp_proven
         summary["miqp_limited"] = controller.miqp_limited
     summary["config"] = cfg.resolved()
+    summary.update(record)  # the command line and the settings it changed: which run this folder holds
     (out / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
     write_trajectory(out / "trajectory.csv", log)
     written = ["summary.json", "trajectory.csv"]
     if plots:
         written += _plots(log, summary, scenario, plant_params, out)
+    if args.animate:  # checked before the run (AnimateOption)
+        from .report.animation import animate_run
+
+        written.append(animate_run(args.animate, out, log, summary, scenario, plant_params))
     print(format_summary(summary))
     print(f"  wrote {', '.join(written)} to {out}/")
     if not args.no_plots and not plots:
@@ -331,7 +368,12 @@ def _run(cfg, args, out: Path) -> int:
 def _plots(log, summary, scenario, slider, out) -> list[str]:
     from .report.plots import make_plots
 
-    return [p.name for p in make_plots(log, summary, scenario, slider, out)]
+    try:
+        return [p.name for p in make_plots(log, summary, scenario, slider, out)]
+    except Exception as e:  # noqa: BLE001 - the run is done and written: a figure must not lose it
+        user_input.warn(f"the figures were not drawn ({type(e).__name__}: {e}); summary.json and "
+                        f"trajectory.csv are written")
+        return []
 
 
 if __name__ == "__main__":

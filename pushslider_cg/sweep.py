@@ -42,6 +42,7 @@ from pathlib import Path
 from . import config as config_mod
 from . import user_input
 from .sweeps import engines as sweep_engines
+from .report.outputs import OutputDir, claim_output_dir, command_record, settings_changed
 from .report.progress import ProgressBar
 from .simulation.scenarios import SCENARIOS
 from .report.sweep_plots import plot
@@ -99,7 +100,10 @@ def build_parser() -> argparse.ArgumentParser:
                          "only the runs missing from runs.csv")
     ap.add_argument("--seed", type=int, default=0, help="master seed (default 0)")
     ap.add_argument("--out", type=Path, default=None,
-                    help="output folder (default runs/sweep-<scenario>-<solver>, e.g. runs/sweep-line-osqp)")
+                    help="output folder (default runs/sweep-<scenario>-<solver>, e.g. runs/sweep-line-osqp, or the "
+                         "first free of runs/sweep-line-osqp-2, -3, ... when it holds an earlier sweep)")
+    ap.add_argument("--overwrite", action="store_true",
+                    help="start a new sweep in an --out folder that already holds files (default: refused)")
     ap.add_argument("--perturb-max", default=DEFAULT_PERTURB_MAX, **v4,
                     help="perturbation range, each component in [-max, max] (default 0 0.02 30 0.01)")
     ap.add_argument("--perturb-window", nargs=2, type=float, default=(1.0, 8.0), metavar=("T0", "T1"),
@@ -282,7 +286,8 @@ def main(argv=None) -> int:
         conds = make_conditions(a)
         for c in conds:  # every run's configuration is valid before any runs
             run_config(base, a.scenario, c, dist)
-        out = a.out or Path("runs") / f"sweep-{a.scenario}-{base_cfg.mpc_settings().solver}"
+        default_out = Path("runs") / f"sweep-{a.scenario}-{base_cfg.mpc_settings().solver}"
+        out = a.out or default_out  # --resume continues this folder; a new sweep claims a free one below
         options = {"design": a.design, "runs": len(conds), "seed": a.seed, "workers": a.workers,
                    "perturb_max": list(a.perturb_max), "x0_max": list(a.x0_max),
                    "mu_p_mismatch": a.mu_p_mismatch, "mu_g_mismatch": a.mu_g_mismatch, "c_mismatch": a.c_mismatch,
@@ -305,14 +310,31 @@ def main(argv=None) -> int:
         from .dynamics import native
 
         native.check_cache()  # an unsafe build folder: one line, exit 2, before any run
+        if a.resume:
+            claimed = claim_resumed(out)
+        else:
+            claimed = claim_output_dir(a.out, default_out, a.overwrite,
+                                       holds_hint="to continue the sweep in it, pass --resume")
+        out = claimed.path
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    # the record of how this sweep was asked (aggregate.json): not in design.json, which --resume compares
+    record = {"command": command_record(argv, "pushslider_cg.sweep"), "settings_changed": settings_changed(base_cfg)}
     try:
-        user_input.check_output_dir(out, "--out")
-    except ValueError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+        return _run_sweep(a, engine, design, options, record, conds, done, failed, todo, base, dist, claimed)
+    finally:
+        claimed.release()
+
+
+def claim_resumed(out: Path) -> OutputDir:
+    """--resume: the folder of the sweep to continue (it holds it, so it is not claimed anew)."""
+    return OutputDir(user_input.check_output_dir(out, "--out"), created=False)
+
+
+def _run_sweep(a, engine, design, options, record, conds, done, failed, todo, base, dist, claimed) -> int:
+    """Run the missing runs into the claimed folder, then aggregate.json and sweep.png."""
+    out = claimed.path
     for w in getattr(engine, "link_warnings", []):  # before anything is sent over the link
         user_input.warn(w)
     plots = not a.no_plot and user_input.have_matplotlib()
@@ -320,7 +342,8 @@ def main(argv=None) -> int:
         (out / "design.json").write_text(json.dumps(design, indent=2) + "\n")
     options["engine"] = a.engine
     again = f" ({len(done)} already in runs.csv)" if a.resume else ""
-    print(f"{a.scenario} sweep: {len(conds)} runs{again}, seed {a.seed}; writing to {out}/", file=sys.stderr)
+    print(f"{a.scenario} sweep: {len(conds)} runs{again}, seed {a.seed}; writing to {out}/"
+          + (f" ({claimed.note})" if claimed.note else ""), file=sys.stderr)
     t0 = time.perf_counter()
     if todo:
         status = execute(engine, [(base, a.scenario, c, dist) for c in todo], out / "runs.csv", a.resume,
@@ -332,16 +355,27 @@ def main(argv=None) -> int:
     rows = read_rows(out / "runs.csv")
     agg = aggregate(rows, a.scenario, options)
     agg["wall_s"] = round(time.perf_counter() - t0, 2)
+    agg = {**record, **agg}  # at the top, as in run's summary.json
     (out / "aggregate.json").write_text(json.dumps(agg, indent=2) + "\n")
     written = ["runs.csv", "aggregate.json"]
-    if plots:
-        plot(rows, agg, out / "sweep.png")
+    if plots and draw_figure(rows, agg, out / "sweep.png"):
         written.append("sweep.png")
     print(format_aggregate(agg))
     print(f"  wrote {', '.join(written)} to {out}/")
     if not a.no_plot and not plots:
         print(f"note: {user_input.PLOT_HINT}", file=sys.stderr)
     return 0
+
+
+def draw_figure(rows: list, agg: dict, path: Path) -> bool:
+    """sweep.png; a figure that fails is one warning line, never a traceback after the sweep's work
+    (runs.csv and aggregate.json are written by then)."""
+    try:
+        plot(rows, agg, path)
+    except Exception as e:  # noqa: BLE001 - the rows are safe on disk: say what failed and go on
+        user_input.warn(f"{path.name} not drawn ({type(e).__name__}: {e}); runs.csv and aggregate.json are written")
+        return False
+    return True
 
 
 def execute(engine, tasks: list, csv_path: Path, append: bool, progress: Progress) -> int:

@@ -1,6 +1,7 @@
 """plots.make_plots: the four PNGs of a short line run and a short targets run."""
 from __future__ import annotations
 
+import math
 import subprocess
 import sys
 
@@ -110,3 +111,185 @@ def test_empty_log_still_plots(tmp_path):
     assert summary["ticks"] == 0
     paths = make_plots(log, summary, sc, SliderParams(), tmp_path)
     assert all(p.read_bytes()[:8] == PNG_MAGIC for p in paths)
+
+
+# ----------------------------------------------------------------------------
+# issue 23: wrapped headings, family names and colours, outlines, plot_run
+# ----------------------------------------------------------------------------
+def _spinning_poses_run():
+    """A poses "run" whose heading turns steadily through 480 deg (as the default poses run does),
+    built tick by tick so that the test is quick; goal 1 is the current goal until t = 4 s."""
+    sc = scenarios.PosesScenario(poses=((0.1, 0.0, 120.0), (0.0, 0.1, -100.0)))
+    log = simulate.RunLog("poses")
+    ts = np.arange(0.0, 8.0, 0.03)
+    theta = np.radians(480.0) * ts / ts[-1]
+    for t, th in zip(ts, theta):
+        log.ticks.append(simulate.Tick(t=float(t), x=np.array([0.01 * t, 0.0, th, 0.0]), u=np.array([0.05, 0.0]),
+                                       family="M3", plant_mode="stick", tick_s=1e-3, costs={}))
+    log.final_state, log.final_t = log.ticks[-1].x, float(ts[-1])
+    summary = {"scenario": "poses", "h_s": 0.03, "tolerance_m": 0.002, "angle_tolerance_deg": 2.0,
+               "goals": [{"goal": [0.1, 0.0, 120.0], "reached": True, "t_s": 4.0},
+                         {"goal": [0.0, 0.1, -100.0], "reached": False}]}
+    return log, summary, sc, theta
+
+
+def _line(ax, prefix):
+    found = [ln for ln in ax.get_lines() if ln.get_label().startswith(prefix)]
+    assert found, f"no line labelled {prefix!r}: {[ln.get_label() for ln in ax.get_lines()]}"
+    return found
+
+
+def test_poses_heading_is_wrapped_and_has_its_error_and_band():
+    from pushslider_cg.report.plots import figures
+
+    log, summary, sc, theta = _spinning_poses_run()
+    assert np.degrees(theta).max() > 479  # the unwrapped heading the panel must not show
+    axes = figures(log, summary, sc, SliderParams())["errors.png"].axes
+    ax_th, ax_err = axes[1], axes[2]
+    (trace,) = _line(ax_th, "θ")
+    t, deg = (np.asarray(v, float) for v in trace.get_data())
+    ok = ~np.isnan(deg)
+    assert np.all((deg[ok] > -180) & (deg[ok] <= 180))
+    # the same heading: whole turns from the logged one
+    raw = np.degrees(np.interp(t[ok], [k.t for k in log.ticks], theta))
+    turns = (raw - deg[ok]) / 360.0
+    np.testing.assert_allclose(turns, np.round(turns), atol=1e-6)
+    # each goal's heading: one flat line over its own time span only (goal 1 until 4 s)
+    g1, g2 = _line(ax_th, "goal 1 heading")[0], _line(ax_th, "goal 2 heading")[0]
+    np.testing.assert_allclose(g1.get_ydata(), [120.0, 120.0])
+    np.testing.assert_allclose(g2.get_ydata(), [-100.0, -100.0])
+    assert g1.get_xdata()[0] == 0.0 and abs(g1.get_xdata()[1] - 4.02) < 0.031
+    assert g2.get_xdata()[0] > 4.0
+    # the heading error to the current goal, on the circle, against its +-2 deg band
+    assert "heading error" in ax_err.get_ylabel()
+    (e1,) = _line(ax_err, "to goal 1")
+    te, err = (np.asarray(v, float) for v in e1.get_data())
+    keep = ~np.isnan(err)
+    want = np.degrees(np.angle(np.exp(1j * (np.interp(te[keep], [k.t for k in log.ticks], theta)
+                                            - np.radians(120.0)))))
+    np.testing.assert_allclose(err[keep], want, atol=1e-6)
+    bands = [p for p in ax_err.patches if "tolerance ±2" in p.get_label()]
+    assert len(bands) == 1
+    band = bands[0]  # axhspan: a rectangle in data y
+    assert (band.get_y(), band.get_y() + band.get_height()) == (-2.0, 2.0)
+
+
+def test_families_named_by_their_schedules_everywhere():
+    from pushslider_cg.mpc.families import label, paper_families, parse_label, schedule_label
+    from pushslider_cg.report.palette import PLANT_MODE_COLORS, family_color
+
+    assert label("M1") == "slide up 1 step, then stick"
+    assert label("M2") == "slide down 1 step, then stick"
+    assert label("M3") == "stick throughout"
+    assert label("down1-stick34") == label("M2") and label("stick35") == label("M3")  # compare's names
+    assert label("up1-down2-stick32") == "slide up 1 step, slide down 2 steps, then stick"
+    assert label("fallback") == "fallback"
+    for name, schedule in paper_families(35).items():  # a name and its schedule: the same words, colour
+        assert label(name) == label(schedule) == label(schedule_label(schedule))
+        assert family_color(name) == family_color(schedule_label(schedule))
+        assert parse_label(schedule_label(schedule)) == schedule
+    paper = {family_color(n) for n in ("M1", "M2", "M3", "fallback")}
+    assert len(paper) == 4 and not paper & set(PLANT_MODE_COLORS.values())
+
+
+def test_families_figure_labels_and_colours(line_run):
+    from matplotlib.colors import to_hex
+
+    from pushslider_cg.report.palette import family_color, plant_mode_color
+    from pushslider_cg.report.plots import figures
+
+    log, summary, sc = line_run
+    ax_f, ax_m = figures(log, summary, sc, SliderParams())["families.png"].axes
+    texts = [t.get_text() for t in ax_f.get_yticklabels()]
+    assert any(t.startswith("slide up 1 step, then stick [M1]") for t in texts), texts
+    assert any(t.startswith("stick throughout [M3]") for t in texts), texts
+    assert not any(t.startswith("M") for t in texts)
+    # each dot's colour is its value's, whatever the panel: families and plant modes never share one
+    fam_colors = {to_hex(c) for coll in ax_f.collections for c in coll.get_facecolors()}
+    mode_colors = {to_hex(c) for coll in ax_m.collections for c in coll.get_facecolors()}
+    assert fam_colors == {to_hex(family_color(f)) for f in {k.family for k in log.ticks}}
+    assert mode_colors == {to_hex(plant_mode_color(m)) for m in {k.plant_mode for k in log.ticks}}
+    assert not fam_colors & mode_colors
+
+
+def test_line_outlines_do_not_pile_up_and_show_the_pusher(line_run):
+    from matplotlib.patches import Circle
+
+    from pushslider_cg.report.plots import figures
+
+    log, summary, sc = line_run
+    slider = SliderParams()
+    ax = figures(log, summary, sc, slider)["path.png"].axes[0]
+    # each outline is a closed 5-point polygon of the a x b box; their centres lie along the way
+    outlines = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == 5]
+    centres = np.array([np.mean(np.c_[ln.get_xdata(), ln.get_ydata()][:4], axis=0) for ln in outlines])
+    travelled = log.final_state[0] - log.ticks[0].x[0]
+    assert 2 <= len(outlines) <= travelled / slider.a + 4  # + the two around the perturbation
+    gaps = np.sort(np.diff(np.sort(centres[:, 0])))
+    assert np.sum(gaps < 0.5 * slider.a) <= 2, centres  # only the perturbation's own pair may overlap
+    discs = [p for p in ax.patches if isinstance(p, Circle) and abs(p.get_radius() - 0.005) < 1e-12]
+    assert len(discs) == len(outlines)  # a pusher disc of the plant's radius with every outline
+    for d, c in zip(discs, centres):  # touching its outline's face: r + a/2 from its centre, at p_y
+        dist = math.hypot(*(np.asarray(d.center) - c))
+        assert slider.a / 2 + 0.005 - 1e-9 <= dist <= np.hypot(slider.a / 2 + 0.005, slider.b / 2)
+
+
+def test_plot_run_writes_what_the_run_command_writes(tmp_path):
+    import pushslider_cg as ps
+    from pushslider_cg import run
+
+    folder = tmp_path / "run"
+    assert run.main(["--out", str(folder), "--quiet", "--set", "scenario.duration=1.0"]) == 0
+    pngs = sorted(p.name for p in folder.glob("*.png"))
+    assert pngs == sorted(NAMES)
+    written = ps.plot_run(folder, out_dir=tmp_path / "again")
+    assert sorted(p.name for p in written) == pngs
+    for p in written:
+        _not_blank(p)
+    # from Python: a RunLog and its scenario, nothing written unless asked
+    sc = ps.make_scenario("line", duration=1.0)
+    log = ps.run_closed_loop(sc, ps.FOMController(), ps.Plant())
+    figs = ps.plot_run(log, scenario=sc)
+    assert sorted(figs) == pngs and not list(tmp_path.glob("*.png"))
+    assert sorted(p.name for p in ps.plot_run(log, tmp_path / "py", scenario=sc)) == pngs
+
+
+def test_plot_run_user_mistakes(tmp_path, line_run):
+    import pushslider_cg as ps
+
+    log, _, _ = line_run
+    with pytest.raises(ValueError, match="scenario"):
+        ps.plot_run(log)
+    with pytest.raises(ValueError, match="does not exist"):
+        ps.plot_run(tmp_path / "nowhere")
+    with pytest.raises(ValueError, match="summary.json is missing"):
+        ps.plot_run(tmp_path)
+
+
+def test_plot_run_without_matplotlib(monkeypatch, line_run):
+    import pushslider_cg as ps
+
+    log, _, sc = line_run
+    monkeypatch.setitem(sys.modules, "matplotlib", None)  # import matplotlib raises ImportError
+    with pytest.raises(ModuleNotFoundError) as e:
+        ps.plot_run(log, scenario=sc)
+    assert "pip install" in str(e.value) and "\n" not in str(e.value)
+
+
+def test_plot_run_show_opens_each_figure_in_pyplot(monkeypatch, line_run):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    import pushslider_cg as ps
+
+    log, _, sc = line_run
+    shown = []
+    monkeypatch.setattr(plt, "show", lambda: shown.append(
+        {m.canvas.figure.get_label(): m.canvas.figure for m in plt._pylab_helpers.Gcf.get_all_fig_managers()}))
+    figs = ps.plot_run(log, scenario=sc, show=True)
+    assert len(shown) == 1 and set(shown[0]) >= set(NAMES)
+    for name in NAMES:  # the very figures plot_run returns, each in its own window
+        assert shown[0][name] is figs[name]
+    plt.close("all")

@@ -406,8 +406,8 @@ def test_run_without_matplotlib_writes_the_rest_and_says_how_to_get_plots(tmp_pa
     assert len(hints) == 1 and "Traceback" not in p.stderr, p.stderr
     assert "wrote summary.json, trajectory.csv to" in p.stdout
     # --no-plots: nothing to say
-    p = cli("", "--set", "scenario.duration=0.3", "--quiet", "--no-plots", "--out", str(out),
-            code=NO_MPL.format(mod="run"))
+    p = cli("", "--set", "scenario.duration=0.3", "--quiet", "--no-plots", "--out", str(out), "--overwrite",
+            code=NO_MPL.format(mod="run"))  # the same folder again: runs never overwrite unless asked
     assert p.returncode == 0 and "pushslider_cg[plot]" not in p.stderr
 
 

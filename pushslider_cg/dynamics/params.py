@@ -9,10 +9,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, fields, replace
+from typing import ClassVar
 
 import numpy as np
 
 from ..user_input import check_known, did_you_mean
+from .ranges import Range, check_entries
+from . import geometry
 
 __all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "check_numbers", "mean_radius_rectangle", "check_positive", "check_finite"]
 
@@ -92,7 +95,7 @@ def mean_radius_rectangle(a: float, b: float) -> float:
     return quadrant / (A * B)
 
 
-SLIDER_KEYS = ("mu_p", "mu_g", "m", "a", "b", "g", "c")  # the [plant] / [model] keys
+SLIDER_KEYS = ("mu_p", "mu_g", "m", "a", "b", "g", "c", "shape", "vertices", "scale")  # the [plant] / [model] keys
 
 
 @dataclass(frozen=True, init=False)
@@ -109,8 +112,17 @@ class SliderParams:
     * b: width of the pushed face [m] (the contact must keep |p_y| <= b/2);
     * g: gravity [m/s^2];
     * c: the limit-surface length c = m_max / f_max [m]; None (default) computes it from
-      the a x b footprint under uniform pressure (``mean_radius_rectangle``); a number
-      overrides it (e.g. a non-uniform pressure distribution).
+      the footprint under uniform pressure (the rectangle: ``mean_radius_rectangle``; other
+      shapes: ``geometry``); a number overrides it (e.g. a non-uniform pressure distribution);
+    * shape: "rectangle" (default, a x b), "triangle" (equilateral, side a), "hexagon"
+      (regular, flat-to-flat width a), "T" (the Push-T, unit ``scale``) or "polygon";
+    * vertices: the polygon's [[x, y], ...] [m] (any simple polygon; alone it implies
+      shape = "polygon"); stored as a tuple of (x, y) tuples;
+    * scale: the T's unit [m] (a 4 x 1 bar on a 1 x 3 stem).
+
+    ``dynamics.geometry.shape_of(params)`` is the shape: its centre of friction, c and faces.
+    For a shape other than the rectangle, ``vector()`` and ``p_x`` describe its face 0 (the
+    push along the body's +x); b keeps bounding |p_y| as set.
 
     ``c_override=`` is the former name of ``c=`` and still accepted; the attribute
     ``c_override`` is the override (None when c is computed), the property ``c`` the value
@@ -125,23 +137,34 @@ class SliderParams:
     b: float = 0.09
     g: float = 9.81
     c_override: float | None = field(default=None)
+    shape: str = "rectangle"
+    vertices: tuple | None = None
+    scale: float = 0.025
 
     def __init__(self, mu_p: float = 0.3, mu_g: float = 0.35, m: float = 1.05, a: float = 0.09,
-                 b: float = 0.09, g: float = 9.81, c: float | None = None, *, c_override: float | None = None):
+                 b: float = 0.09, g: float = 9.81, c: float | None = None, *, c_override: float | None = None,
+                 shape: str = "rectangle", vertices=None, scale: float = 0.025):
         if c is not None and c_override is not None:
             raise ValueError(f"give c or c_override (its former name), not both: c = {c!r}, c_override = {c_override!r}")
         for k, v in (("mu_p", mu_p), ("mu_g", mu_g), ("m", m), ("a", a), ("b", b), ("g", g),
-                     ("c_override", c if c is not None else c_override)):
+                     ("c_override", c if c is not None else c_override), ("shape", shape),
+                     ("vertices", vertices), ("scale", scale)):
             object.__setattr__(self, k, v)
         self.__post_init__()
 
     def __post_init__(self):
-        for f in fields(self):
-            if f.name == "c_override":
-                continue
-            object.__setattr__(self, f.name, check_positive(f.name, getattr(self, f.name)))
+        for name in ("mu_p", "mu_g", "m", "a", "b", "g", "scale"):
+            object.__setattr__(self, name, check_positive(name, getattr(self, name)))
         if self.c_override is not None:
             object.__setattr__(self, "c_override", check_positive("c", self.c_override))
+        if not isinstance(self.shape, str):
+            raise ValueError(f"shape must be one of {', '.join(geometry.SHAPES)} (a string), got {self.shape!r}")
+        if self.vertices is not None:  # hashable, and "vertices alone" means a polygon
+            object.__setattr__(self, "vertices", geometry.parse_vertices(self.vertices))
+            if self.shape == "rectangle":
+                object.__setattr__(self, "shape", "polygon")
+        if self.shape != "rectangle" or self.vertices is not None:
+            geometry.shape_of(self)  # ValueError naming shape / vertices on a bad shape
 
     # Derived quantities -------------------------------------------------------
     @property
@@ -156,19 +179,30 @@ class SliderParams:
 
     @property
     def c(self) -> float:
-        """Limit-surface length c = m_max / f_max [m]: the override, or computed from a, b."""
+        """Limit-surface length c = m_max / f_max [m]: the override, or computed from the
+        shape (the rectangle's closed form from a, b)."""
         if self.c_override is not None:
             return self.c_override
-        return mean_radius_rectangle(self.a, self.b)
+        if self.shape == "rectangle":
+            return mean_radius_rectangle(self.a, self.b)
+        return geometry.shape_of(self).c
 
     @property
     def p_x(self) -> float:
-        """Normal coordinate of the pushed face in the body frame, -a/2 [m]."""
-        return -0.5 * self.a
+        """Normal coordinate of the pushed face in the body frame, -a/2 [m] (another shape:
+        minus its face 0's distance)."""
+        return -0.5 * self._pushed_a()
+
+    def _pushed_a(self) -> float:
+        """The model's a of the pushed face: a, or twice face 0's distance for another shape."""
+        if self.shape == "rectangle":
+            return self.a
+        return 2.0 * geometry.shape_of(self).faces[0].distance
 
     def vector(self) -> np.ndarray:
-        """The slider input of the generated functions: [c m, mu_p, a m], shape (3,)."""
-        return np.array([self.c, self.mu_p, self.a], dtype=float)
+        """The slider input of the generated functions: [c m, mu_p, a m], shape (3,)
+        (another shape: a = 2 x its face 0's distance)."""
+        return np.array([self.c, self.mu_p, self._pushed_a()], dtype=float)
 
     def with_(self, **changes) -> "SliderParams":
         """A copy with some fields changed (``c=`` sets the override)."""
@@ -192,6 +226,8 @@ class SliderParams:
         """Every value in force (c computed or overridden) and ``c_overridden`` (bool):
         a record for summary.json; ``from_dict`` accepts the keys of SLIDER_KEYS."""
         d = {f.name: getattr(self, f.name) for f in fields(self) if f.name != "c_override"}
+        if self.vertices is not None:  # plain lists, as a configuration writes them
+            d["vertices"] = [list(v) for v in self.vertices]
         d["c"] = self.c
         d["c_overridden"] = self.c_override is not None
         return d
@@ -253,27 +289,32 @@ class MPCSettings:
     osqp_polish: bool = True
     osqp_scaling: str = "units"
 
+    # What a user could mean, and no more: a horizon whose QPs fit in memory and build in
+    # seconds, a period from a 1 kHz loop to 1 s, pusher speeds of a table-top robot (a turn
+    # capped by v_t_max below 1 mm/s makes the planner's turning circle kilometres wide), weights
+    # far beyond any tuning, an OSQP tolerance it can meet.  v_n_min <= v_n_max and
+    # p_y_max <= b / 2 need two values (here, config._check_consistent).
+    RANGES: ClassVar[dict] = {
+        "N": Range(1, 500, "steps", integer=True), "h": Range(1e-5, 1.0, "s"),
+        "Q": (Range(0.0, 1e6),) * 4, "Q_N": (Range(0.0, 1e6),) * 4, "R": (Range(0.0, 1e6),) * 2,
+        "v_n_min": Range(0.0, 1.0, "m/s"), "v_n_max": Range(0.001, 1.0, "m/s"),
+        "v_t_max": Range(0.001, 1.0, "m/s"), "p_y_max": Range(0.0, 0.5, "m", lo_open=True),
+        "epsilon": Range(0.0, 1.0, "m/s"), "osqp_eps": Range(1e-10, 0.1),
+    }
+
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
-        if isinstance(self.N, bool) or not isinstance(self.N, (int, np.integer)) or self.N < 1:
-            raise ValueError(f"N (horizon) must be an integer >= 1, got {self.N!r}")
-        set_("N", int(self.N))
-        set_("h", check_positive("h", self.h))
-        set_("Q", _diag("Q", self.Q, 4))
-        set_("Q_N", _diag("Q_N", self.Q_N, 4))
-        set_("R", _diag("R", self.R, 2))
-        set_("v_n_min", check_finite("v_n_min", self.v_n_min))
-        if self.v_n_min < 0:
-            raise ValueError(f"v_n_min must be >= 0 (the model cannot pull), got {self.v_n_min!r}")
-        set_("v_n_max", check_positive("v_n_max", self.v_n_max))
+        r = self.RANGES
+        set_("N", r["N"].check("N (horizon)", self.N))
+        set_("h", r["h"].check("h", self.h))
+        for k, n in (("Q", 4), ("Q_N", 4), ("R", 2)):
+            set_(k, check_entries(k, _diag(k, getattr(self, k), n), r[k]))
+        for k in ("v_n_min", "v_n_max"):  # v_n_min >= 0: the model cannot pull
+            set_(k, r[k].check(k, getattr(self, k)))
         if self.v_n_min > self.v_n_max:
             raise ValueError(f"v_n_min ({self.v_n_min}) must not exceed v_n_max ({self.v_n_max})")
-        set_("v_t_max", check_positive("v_t_max", self.v_t_max))
-        set_("p_y_max", check_positive("p_y_max", self.p_y_max))
-        set_("epsilon", check_finite("epsilon", self.epsilon))
-        if self.epsilon < 0:
-            raise ValueError(f"epsilon must be >= 0, got {self.epsilon!r}")
-        set_("osqp_eps", check_positive("osqp_eps", self.osqp_eps))
+        for k in ("v_t_max", "p_y_max", "epsilon", "osqp_eps"):
+            set_(k, r[k].check(k, getattr(self, k)))
         if not isinstance(self.osqp_polish, (bool, np.bool_)):
             raise ValueError(f"osqp_polish must be true or false, got {self.osqp_polish!r}")
         if self.osqp_scaling not in OSQP_SCALINGS:

@@ -2,18 +2,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import ClassVar
 
-import numpy as np
-
-from ..dynamics.params import check_finite, check_positive, settings_from_dict, settings_to_dict
+from ..dynamics.params import MPCSettings, settings_from_dict, settings_to_dict
+from ..dynamics.ranges import Range
 
 ALGORITHMS = ("B-BB", "B-OA", "B-QG", "B-Hyb", "B-Ecp", "B-iFP")
-
-
-def _int(name, v, lo=1):
-    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < lo:
-        raise ValueError(f"{name} must be an integer >= {lo}, got {v!r}")
-    return int(v)
 
 
 FORMULATIONS = ("offset", "paper")
@@ -76,10 +70,19 @@ class MIQPSettings:
     formulation: str = "offset"
     options: dict = field(default_factory=dict)
 
+    # The MIQP's horizon as the MPC's (its QPs are the same size); a block no longer than that; a
+    # node budget and time limit a tick can spend (an hour per solve at most); relative tolerances.
+    RANGES: ClassVar[dict] = {
+        "N": MPCSettings.RANGES["N"], "blocks": MPCSettings.RANGES["N"],  # blocks: each block's length
+        "node_limit": Range(1, 10**9, "QP solves", integer=True), "gap_rel": Range(0.0, 1.0, hi_open=True),
+        "time_limit_s": Range(0.0, 3600.0, "s", lo_open=True), "cutoff_rel": Range(0.0, 1.0),
+    }
+
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
+        r = self.RANGES
         if self.N is not None:
-            set_("N", _int("N (MIQP horizon)", self.N))
+            set_("N", r["N"].check("N (MIQP horizon)", self.N))
         if self.blocks is None:
             set_("blocks", "none")
         if isinstance(self.blocks, str):
@@ -89,7 +92,7 @@ class MIQPSettings:
         else:
             if isinstance(self.blocks, bytes) or not hasattr(self.blocks, "__iter__"):
                 raise ValueError(f"blocks must be a list of positive block lengths, got {self.blocks!r}")
-            b = tuple(_int(f"blocks[{i}]", v) for i, v in enumerate(self.blocks))
+            b = tuple(r["blocks"].check(f"blocks[{i}]", v) for i, v in enumerate(self.blocks))
             if not b:
                 raise ValueError('blocks must not be empty (use "none" for one block per step)')
             if self.N is not None and sum(b) != self.N:
@@ -97,21 +100,14 @@ class MIQPSettings:
             set_("blocks", b)
         if self.solver not in MIQP_SOLVERS:
             raise ValueError(f"solver must be one of {list(MIQP_SOLVERS)}, got {self.solver!r}")
-        set_("node_limit", _int("node_limit", self.node_limit))
-        g = check_finite("gap_rel", self.gap_rel)
-        if not 0 <= g < 1:
-            raise ValueError(f"gap_rel must be in [0, 1), got {self.gap_rel!r}")
-        set_("gap_rel", g)
-        set_("time_limit_s", check_positive("time_limit_s", self.time_limit_s))
+        for k in ("node_limit", "gap_rel", "time_limit_s"):
+            set_(k, r[k].check(k, getattr(self, k)))
         if self.algorithm not in ALGORITHMS:
             raise ValueError(f"algorithm must be one of {list(ALGORITHMS)}, got {self.algorithm!r}")
         for k in ("fom_cutoff", "polish"):
             if not isinstance(getattr(self, k), bool):
                 raise ValueError(f"{k} must be true or false, got {getattr(self, k)!r}")
-        c = check_finite("cutoff_rel", self.cutoff_rel)
-        if c < 0:
-            raise ValueError(f"cutoff_rel must be >= 0, got {self.cutoff_rel!r}")
-        set_("cutoff_rel", c)
+        set_("cutoff_rel", r["cutoff_rel"].check("cutoff_rel", self.cutoff_rel))
         if self.formulation not in FORMULATIONS:
             raise ValueError(f"formulation must be one of {list(FORMULATIONS)}, got {self.formulation!r}")
         if not isinstance(self.options, dict) or not all(isinstance(k, str) for k in self.options):

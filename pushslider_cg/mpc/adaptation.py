@@ -35,12 +35,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from ..dynamics import native
 from ..dynamics.model import NU, NX
-from ..dynamics.params import SliderParams, check_finite, check_positive, settings_from_dict, settings_to_dict
+from ..dynamics.params import SliderParams, check_positive, settings_from_dict, settings_to_dict
+from ..dynamics.ranges import Range
 
 # residual units: the QP's characteristic units (qp.STATE_UNITS) for lateral motion and heading
 _LENGTH, _ANGLE = 0.01, 0.1
@@ -76,23 +78,31 @@ class AdaptSettings:
     warmup: int = 5
     plan_std: float = 0.05
 
+    # The estimator divides by the standard deviations and takes logs of the ratios: none may be
+    # so small that 1 / std^2 overflows (a prior of 1e-4 already pins the estimate), none so large
+    # that the estimate is unbounded; the ratio bounds bracket 1 (the model's own value) within a
+    # factor of 100 either way.
+    RANGES: ClassVar[dict] = {
+        "prior_std": Range(1e-4, 10.0), "mu_p_prior_std": Range(1e-4, 10.0), "noise_std": Range(1e-6, 10.0),
+        "forgetting": Range(0.5, 1.0), "c_min_ratio": Range(0.01, 1.0), "c_max_ratio": Range(1.0, 100.0),
+        "mu_p_min_ratio": Range(0.01, 1.0), "mu_p_max_ratio": Range(1.0, 100.0), "outlier": Range(1e-6, 1e3),
+        "slide_min": Range(1e-9, 0.1, "m"), "warmup": Range(0, 1_000_000, "periods", integer=True),
+        "plan_std": Range(1e-6, 10.0),
+    }
+
     def __post_init__(self):
         for k in ("estimate_c", "estimate_mu_p"):
             if not isinstance(getattr(self, k), bool):
                 raise ValueError(f"{k} must be true or false, got {getattr(self, k)!r}")
-        for k in ("prior_std", "mu_p_prior_std", "noise_std", "c_min_ratio", "c_max_ratio", "mu_p_min_ratio",
-                  "mu_p_max_ratio", "outlier", "slide_min", "plan_std"):
+        ratios = ("c_min_ratio", "c_max_ratio", "mu_p_min_ratio", "mu_p_max_ratio")
+        for k in ratios:
             object.__setattr__(self, k, check_positive(k, getattr(self, k)))
-        f = check_finite("forgetting", self.forgetting)
-        if not 0.5 <= f <= 1.0:
-            raise ValueError(f"forgetting must be in [0.5, 1], got {self.forgetting!r}")
-        object.__setattr__(self, "forgetting", f)
-        if isinstance(self.warmup, bool) or not isinstance(self.warmup, int) or self.warmup < 0:
-            raise ValueError(f"warmup must be an integer >= 0, got {self.warmup!r}")
-        for k in ("c", "mu_p"):
+        for k in ("c", "mu_p"):  # the bounds bracket the model's own value (their ranges too)
             lo, hi = getattr(self, f"{k}_min_ratio"), getattr(self, f"{k}_max_ratio")
             if not lo <= 1.0 <= hi:
                 raise ValueError(f"{k}_min_ratio <= 1 <= {k}_max_ratio must hold, got {lo}, {hi}")
+        for k, r in self.RANGES.items():
+            object.__setattr__(self, k, r.check(k, getattr(self, k)))
 
     @property
     def active(self) -> bool:

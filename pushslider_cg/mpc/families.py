@@ -43,6 +43,44 @@ def parse_label(label: str) -> tuple:
     return tuple(out)
 
 
+_WORDS = {"stick": "stick", "slide_up": "slide up", "slide_down": "slide down"}
+
+
+def runs(family) -> list[tuple[str, int | None]]:
+    """The mode runs of a family, [(mode, steps), ...]; the last run's steps is None when the
+    name does not fix it (it lasts to the horizon's end: "M1" is slide up 1, then stick to N).
+
+    ``family`` is a schedule (modes or indices) or a name of the built-in sets: M1 / M2 / M3,
+    up<k> / down<k> / stick, or a run-length label ("down1-stick34").  ValueError otherwise."""
+    if not isinstance(family, str):
+        names = [_MODE_NAMES[m] if not isinstance(m, str) else m for m in family]
+        return [(m, len(list(g))) for m, g in itertools.groupby(names)]
+    if family in ("M1", "M2", "M3"):
+        *first, (last, _) = runs(paper_families(2)[family])  # its last run lasts to N, whatever N
+        return first + [(last, None)]
+    if family == "stick":
+        return [("stick", None)]
+    m = re.fullmatch(r"(up|down)(\d+)", family)
+    if m:
+        return [(_LONG[m.group(1)], int(m.group(2))), ("stick", None)]
+    return runs(parse_label(family))
+
+
+def label(family) -> str:
+    """A family in words, by its mode schedule: "M1" -> "slide up 1 step, then stick",
+    "M3" / "stick35" -> "stick throughout", "down2-up1-stick32" -> "slide down 2 steps, slide up
+    1 step, then stick".  The figures and the compare command name families with this; a name
+    that is no schedule ("fallback", a user's own) is returned as it is."""
+    try:
+        parts = runs(family)
+    except (ValueError, KeyError, IndexError, TypeError):
+        return str(family)
+    if len(parts) == 1:
+        return f"{_WORDS[parts[0][0]]} throughout"
+    words = [f"{_WORDS[m]} {n} step{'s' if n != 1 else ''}" for m, n in parts[:-1]]
+    return ", ".join(words) + f", then {_WORDS[parts[-1][0]]}"
+
+
 def k_step_families(N: int, kmax: int = 5) -> dict[str, tuple]:
     """Slide up (or down) for the first k steps, then stick, for k = 1..kmax; plus stick
     throughout.  k = 1 and "stick" are the paper's three families."""

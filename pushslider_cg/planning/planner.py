@@ -36,12 +36,14 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import ClassVar
 
 import numpy as np
 
 from ..dynamics.angles import wrap
 from ..dynamics.model import NU, NX
 from ..dynamics.params import MPCSettings, SliderParams, check_finite, check_positive
+from ..dynamics.ranges import Range
 
 TWO_PI = 2.0 * math.pi
 WORDS = ("LSL", "RSR", "LSR", "RSL", "RLR", "LRL")
@@ -69,19 +71,24 @@ class PlannerSettings:
     approach_length: float = 0.03
     heading_samples: int = 36
 
+    # The plan is sampled at the control period over its whole length, and its turning radius
+    # grows as 1 / (turn_fraction x the cone): at 0.05 the radius is ~1.8 m (default slider), 12x
+    # the default's; a slower speed only stretches the same path in time.  (The plan's size for
+    # given goals is bounded before planning: scenarios.check_plan_size.)
+    RANGES: ClassVar[dict] = {"speed": Range(0.001, 1.0, "m/s"), "turn_fraction": Range(0.05, 0.99),
+                              "approach_length": Range(0.0, 1.0, "m"),
+                              "heading_samples": Range(4, 360, "headings", integer=True)}
+
     def __post_init__(self):
-        object.__setattr__(self, "speed", check_positive("planner.speed", self.speed))
+        r = self.RANGES
+        object.__setattr__(self, "speed", r["speed"].check("planner.speed", self.speed))
         k = check_finite("planner.turn_fraction", self.turn_fraction)
         if not 0.0 < k < 1.0:
             raise ValueError(f"planner.turn_fraction must lie in (0, 1), got {self.turn_fraction!r}")
-        object.__setattr__(self, "turn_fraction", k)
-        a = check_finite("planner.approach_length", self.approach_length)
-        if a < 0:
-            raise ValueError(f"planner.approach_length must be >= 0, got {self.approach_length!r}")
-        object.__setattr__(self, "approach_length", a)
-        n = self.heading_samples
-        if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 4:
-            raise ValueError(f"planner.heading_samples must be an integer >= 4, got {n!r}")
+        object.__setattr__(self, "turn_fraction", r["turn_fraction"].check("planner.turn_fraction", k))
+        object.__setattr__(self, "approach_length", r["approach_length"].check("planner.approach_length",
+                                                                                self.approach_length))
+        r["heading_samples"].check("planner.heading_samples", self.heading_samples)
 
 
 @dataclass(frozen=True)

@@ -12,19 +12,24 @@ import pathlib
 
 import numpy as np
 
+from ..dynamics.angles import wrap
 from ..dynamics.params import SliderParams
+from ..mpc.families import label as family_label
 from ..simulation.simulate import FINAL_THETA_DEG, FINAL_Y_M, SETTLE_THETA_DEG as _SETTLE_THETA_DEG, SETTLE_Y_M, RunLog
+from .palette import EVENT_COLOR, PUSHER_COLOR, family_color, goal_index_color, plant_mode_color
+from .scene import RunArrays as _Run
+from .scene import (break_at_wraps, body_to_world as _body_to_world, draw_goal, goal_color, goals_of, pusher_centre,
+                    pusher_radius, scene_span, slider_geometry as _slider_geometry, ARROW_FRACTION)
 
-__all__ = ["make_plots"]
+__all__ = ["make_plots", "figures", "FIGURE_NAMES"]
 
 DPI = 110
-SNAPSHOT_EVERY_S = 0.5  # nominal spacing of the drawn slider outlines
+FIGURE_NAMES = ("path.png", "errors.png", "families.png", "timing.png")
+SNAPSHOT_SPACING_A = 1.25  # outlines at least this many slider lengths a apart along the way (no smear)
 MAX_SNAPSHOTS = 18  # long runs get a wider spacing so outlines stay readable
 PLANT_MODES = ("stick", "slide_up", "slide_down", "separate")
 SETTLE_Y_MM, SETTLE_THETA_DEG = SETTLE_Y_M * 1e3, _SETTLE_THETA_DEG  # the settle band of ``simulate.summarize``
 SUCCESS_Y_MM, SUCCESS_THETA_DEG = FINAL_Y_M * 1e3, FINAL_THETA_DEG  # its success band for the final error
-PUSHER_COLOR = "tab:red"
-EVENT_COLOR = "tab:purple"
 
 
 # ----------------------------------------------------------------------------
@@ -35,48 +40,36 @@ def make_plots(log: RunLog, summary: dict, scenario, slider: SliderParams,
     """Write path.png, errors.png, families.png and timing.png into out_dir; return their paths."""
     out_dir = pathlib.Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    run = _Run.from_log(log, summary)
-    figures = {
-        "path.png": _path_figure(run, summary, scenario, slider),
-        "errors.png": _errors_figure(run, summary, scenario, slider),
-        "families.png": _families_figure(run, log, summary),
-        "timing.png": _timing_figure(run, log, summary),
-    }
     written = []
-    for name, fig in figures.items():
+    for name, fig in figures(log, summary, scenario, slider).items():
         path = out_dir / name
         fig.savefig(path, dpi=DPI)
         written.append(path)
     return written
 
 
+def figures(log: RunLog, summary: dict, scenario, slider: SliderParams) -> dict:
+    """The four figures by file name (matplotlib Figures on an Agg canvas, no pyplot)."""
+    run = _Run.from_log(log, summary)
+    return {
+        "path.png": _path_figure(run, summary, scenario, slider),
+        "errors.png": _errors_figure(run, summary, scenario, slider),
+        "families.png": _families_figure(run, log, summary),
+        "timing.png": _timing_figure(run, log, summary),
+    }
+
+
 # ----------------------------------------------------------------------------
 # data helpers
 # ----------------------------------------------------------------------------
-class _Run:
-    """Time and state arrays of a run, with the final state appended."""
-
-    def __init__(self, t, x, u, tick_t, h):
-        self.t, self.x, self.u, self.tick_t, self.h = t, x, u, tick_t, h
-
-    @classmethod
-    def from_log(cls, log: RunLog, summary: dict) -> "_Run":
-        h = float(summary.get("h_s", 0.03))
-        tick_t = np.array([k.t for k in log.ticks], float)
-        xs = [k.x for k in log.ticks]
-        ts = list(tick_t)
-        if log.final_state is not None:
-            xs.append(np.asarray(log.final_state, float))
-            ts.append(float(log.final_t))
-        x = np.array(xs, float).reshape(-1, 4)
-        u = np.array([k.u for k in log.ticks], float).reshape(-1, 2)
-        return cls(np.array(ts, float), x, u, tick_t, h)
-
-
 def _title(summary: dict, what: str) -> str:
-    plant = f", plant: {summary['plant']}" if summary.get("plant") else ""
-    return (f"{what} — scenario '{summary.get('scenario', '?')}', "
-            f"mode {summary.get('mode', '?')}, solver {summary.get('solver', '?')}{plant}")
+    """The figure's title: what, and the scenario, controller, solver and plant the summary names
+    (a summary made from Python may not name the controller: that part is left out)."""
+    parts = [f"scenario '{summary.get('scenario', '?')}'"]
+    parts += [f"{k} {summary[k]}" for k in ("mode", "solver") if summary.get(k)]
+    if summary.get("plant"):
+        parts.append(f"plant: {summary['plant']}")
+    return f"{what} — " + ", ".join(parts)
 
 
 def _new_figure(figsize, nrows=1, sharex=True, height_ratios=None):
@@ -90,36 +83,27 @@ def _new_figure(figsize, nrows=1, sharex=True, height_ratios=None):
     return fig, axes
 
 
-def _body_to_world(pose, pts):
-    """Map body-frame points (n, 2) to the world for pose (x, y, theta)."""
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    R = np.array([[c, -s], [s, c]])
-    return np.asarray(pts, float) @ R.T + np.asarray(pose[:2], float)
-
-
-def _snapshot_indices(run: "_Run", a: float) -> np.ndarray:
-    """Indices of the states drawn as outlines, first and last included.
-
-    Nominally every 0.5 s; less often when the slider would travel less than about
-    half its length between outlines (they would just pile up), and at most
-    MAX_SNAPSHOTS of them.
-    """
-    t, h = run.t, run.h
-    if t.size == 0:
+def _snapshot_indices(run: "_Run", a: float, b: float | None = None) -> np.ndarray:
+    """Indices of the states drawn as outlines, first and last included, spaced by the way
+    travelled (the centre's distance plus the corners' sweep of a turn): at least
+    SNAPSHOT_SPACING_A slider lengths apart, so that a slow straight push does not pile its
+    outlines into a smear, and at most MAX_SNAPSHOTS of them."""
+    n = len(run.t)
+    if n == 0:
         return np.array([], int)
-    span = float(t[-1] - t[0])
-    travel = float(np.sum(np.hypot(*np.diff(run.x[:, :2], axis=0).T))) if t.size > 1 else 0.0
-    every = SNAPSHOT_EVERY_S
-    if travel > 0 and span > 0:
-        every = max(every, round(0.5 * a / (travel / span) / SNAPSHOT_EVERY_S) * SNAPSHOT_EVERY_S)
-    if span / every > MAX_SNAPSHOTS:
-        every = math.ceil(span / MAX_SNAPSHOTS / SNAPSHOT_EVERY_S) * SNAPSHOT_EVERY_S
-    stride = max(1, int(round(every / h)))
-    idx = list(range(0, t.size, stride))
-    if t.size - 1 - idx[-1] < stride / 3 and len(idx) > 1:
-        idx[-1] = t.size - 1  # avoid two outlines almost on top of each other
-    elif idx[-1] != t.size - 1:
-        idx.append(t.size - 1)
+    corner = 0.5 * math.hypot(a, a if b is None else b)
+    step = np.hypot(*np.diff(run.x[:, :2], axis=0).T) + corner * np.abs(np.diff(run.x[:, 2]))
+    way = np.r_[0.0, np.cumsum(step)]
+    spacing = max(SNAPSHOT_SPACING_A * a, way[-1] / MAX_SNAPSHOTS)
+    idx = [0]
+    for k in range(1, n):
+        if way[k] - way[idx[-1]] >= spacing:
+            idx.append(k)
+    if way[-1] - way[idx[-1]] < spacing / 3:  # the end too close to the last outline: move it there
+        if len(idx) > 1:
+            idx[-1] = n - 1
+    elif idx[-1] != n - 1:
+        idx.append(n - 1)
     return np.array(idx, int)
 
 
@@ -192,20 +176,23 @@ def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
 
         handles = draw_reference(ax, scenario)
     else:
-        handles = _draw_targets(ax, summary, scenario)
+        span = scene_span(run.x[:, :2], goals_of(summary, scenario), getattr(scenario, "obstacles", ()), slider)
+        handles = _draw_targets(ax, summary, scenario, ARROW_FRACTION * span)
     if getattr(scenario, "obstacles", ()):  # to scale, with the margin (track_plots.py)
         from .track_plots import draw_obstacles
 
         handles += draw_obstacles(ax, scenario, summary, slider)
     handles += _draw_centre_path(ax, run, scenario, k_pert)
-    _draw_snapshots(ax, run, slider, cmap, norm)
+    radius = pusher_radius(summary)
+    _draw_snapshots(ax, run, slider, cmap, norm, radius)
     handles += [
         Line2D([], [], color=cmap(0.8), lw=1.2, label=f"slider outline {slider.a * 1e3:.0f} × {slider.b * 1e3:.0f} mm\n"
                                                        "(pushed face bold, + = centre)"),
-        Line2D([], [], ls="none", marker="o", mfc=PUSHER_COLOR, mec="black", ms=6, label="pusher contact"),
+        Line2D([], [], ls="none", marker="o", mfc=PUSHER_COLOR, mec="black", ms=6,
+               label=f"pusher, r = {radius * 1e3:g} mm (to scale)"),
     ]
     if k_pert is not None:
-        handles += _draw_perturbation(ax, run, scenario, slider, k_pert)
+        handles += _draw_perturbation(ax, run, scenario, slider, k_pert, radius)
     if summary.get("goals"):
         _draw_last_goal_inset(ax, run, summary, scenario)
 
@@ -219,6 +206,18 @@ def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
     cb.set_label("time of outline [s] (lighter = earlier)")
     ax.set_title(_title(summary, "Slider path") + "\n" + _outcome(summary), fontsize=10)
     return fig
+
+
+def draw_nominal(ax, run: _Run, summary, scenario) -> list:
+    """The nominal alone (the line, the track's reference and plan, or the planned paths), for
+    the animation; returns the legend handles."""
+    if summary.get("scenario") == "line":
+        return _draw_line_reference(ax, run)
+    if summary.get("scenario") == "track":
+        from .track_plots import draw_reference
+
+        return draw_reference(ax, scenario)
+    return _draw_plans(ax, scenario)
 
 
 def _outcome(summary) -> str:
@@ -274,13 +273,13 @@ def _draw_line_reference(ax, run: _Run):
     return [Line2D([], [], color="tab:green", ls="--", lw=1.3, label="nominal line y = 0")]
 
 
-def _draw_perturbation(ax, run: _Run, scenario, slider: SliderParams, k: int):
+def _draw_perturbation(ax, run: _Run, scenario, slider: SliderParams, k: int, radius: float):
     """Outline just before (dashed) and just after (solid) the jump, and an arrow between."""
     from matplotlib.lines import Line2D
 
     pre, post = _pre_perturbation_state(run, k, scenario), run.x[k]
-    _draw_slider(ax, pre, slider, EVENT_COLOR, ls="--", zorder=5)
-    _draw_slider(ax, post, slider, EVENT_COLOR, zorder=5)
+    _draw_slider(ax, pre, slider, EVENT_COLOR, radius, ls="--", zorder=5)
+    _draw_slider(ax, post, slider, EVENT_COLOR, radius, zorder=5)
     ax.annotate("", post[:2], pre[:2], arrowprops=dict(arrowstyle="->", color=EVENT_COLOR, lw=1.6), zorder=6)
     ax.plot(*post[:2], marker="*", ms=12, color=EVENT_COLOR, mec="black", mew=0.5, zorder=7)
     return [Line2D([], [], color=EVENT_COLOR, ls="--", lw=1.4, label="just before perturbation"),
@@ -288,33 +287,22 @@ def _draw_perturbation(ax, run: _Run, scenario, slider: SliderParams, k: int):
                    label=f"just after perturbation\n(t = {run.t[k]:.2f} s)")]
 
 
-def _draw_targets(ax, summary, scenario):
+def _draw_targets(ax, summary, scenario, arrow_len: float):
     """Goals (targets or poses) with their tolerance circles, and the planned nominals."""
     from matplotlib.lines import Line2D
-    from matplotlib.patches import Circle
 
-    goals = summary.get("goals") or [{"goal": list(t), "reached": False} for t in getattr(scenario, "targets", ())]
+    goals = goals_of(summary, scenario)
     tol = float(summary.get("tolerance_m", getattr(scenario, "tolerance", 0.01)))
     handles = _draw_plans(ax, scenario)
-    arrow = 0.03  # m: length of a goal heading arrow
     for i, g in enumerate(goals):
-        tx, ty = g["goal"][:2]
-        color = "tab:green" if g.get("reached") else "tab:orange"
-        ax.add_patch(Circle((tx, ty), tol, fc=color, ec=color, alpha=0.3, lw=0, zorder=1))
-        ax.add_patch(Circle((tx, ty), tol, fc="none", ec=color, lw=1.2, zorder=3))
-        ax.plot(tx, ty, marker="x", color=color, ms=7, mew=2, zorder=3)
-        if len(g["goal"]) == 3:
-            th = np.radians(g["goal"][2])
-            ax.annotate("", (tx + arrow * np.cos(th), ty + arrow * np.sin(th)), (tx, ty),
-                        arrowprops=dict(arrowstyle="-|>", color=color, lw=1.8), zorder=8)
-        ax.annotate(str(i + 1), (tx, ty), xytext=(9, 7), textcoords="offset points", fontsize=12,
-                    fontweight="bold", color=color, zorder=8)
+        draw_goal(ax, i + 1, g["goal"], tol, goal_color(g.get("reached")), arrow_len)
     kind = "pose (arrow: heading)" if goals and len(goals[0]["goal"]) == 3 else "target"
-    handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc=(0.17, 0.63, 0.17, 0.3), mec="tab:green",
-                          label=f"{kind} reached, numbered\n(tolerance circle r = {tol * 1e3:.0f} mm)"))
+    ring = f"ring: where (not to scale);\nfilled: the tolerance r = {tol * 1e3:g} mm to scale"
+    handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc="none", mec=goal_color(True), mew=1.4,
+                          label=f"{kind} reached, numbered\n({ring})"))
     if not all(g.get("reached") for g in goals):
-        handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc=(1.0, 0.5, 0.05, 0.3),
-                              mec="tab:orange", label=f"{kind} not reached"))
+        handles.append(Line2D([], [], ls="none", marker="o", ms=12, mfc="none", mec=goal_color(False), mew=1.4,
+                              label=f"{kind} not reached"))
     return handles
 
 
@@ -372,37 +360,33 @@ def _draw_plans(ax, scenario):
     return handles
 
 
-def _slider_geometry(slider: SliderParams):
-    """Body-frame outline (closed polygon) and pushed face (x = -a/2) of the slider."""
-    a, b = slider.a, slider.b
-    outline = np.array([[-a / 2, -b / 2], [a / 2, -b / 2], [a / 2, b / 2], [-a / 2, b / 2], [-a / 2, -b / 2]])
-    face = np.array([[-a / 2, -b / 2], [-a / 2, b / 2]])
-    return outline, face
+def _draw_snapshots(ax, run: _Run, slider: SliderParams, cmap, norm, radius: float):
+    """Rotated a x b outlines spaced along the way, shaded by time, each with its pusher."""
+    for i in _snapshot_indices(run, slider.a, slider.b):
+        _draw_slider(ax, run.x[i], slider, cmap(norm(run.t[i])), radius, gap=run.gap[i])
 
 
-def _draw_snapshots(ax, run: _Run, slider: SliderParams, cmap, norm):
-    """Rotated a x b outlines at regular times, shaded by time."""
-    for i in _snapshot_indices(run, slider.a):
-        _draw_slider(ax, run.x[i], slider, cmap(norm(run.t[i])))
+def _draw_slider(ax, state, slider: SliderParams, color, radius: float, ls="-", zorder=2, gap=0.0):
+    """One outline (pushed face bold, centre '+') and the pusher: a disc of its radius, to scale,
+    touching the face at p_y (or ``gap`` off it)."""
+    from matplotlib.patches import Circle
 
-
-def _draw_slider(ax, state, slider: SliderParams, color, ls="-", zorder=2):
-    """One outline (pushed face bold, centre '+') and the pusher dot at body (-a/2, p_y)."""
     outline, face = _slider_geometry(slider)
     w = _body_to_world(state, outline)
     ax.plot(w[:, 0], w[:, 1], color=color, ls=ls, lw=1.1, zorder=zorder)
     f = _body_to_world(state, face)
     ax.plot(f[:, 0], f[:, 1], color=color, ls=ls, lw=2.8, zorder=zorder, solid_capstyle="butt")
     ax.plot(*state[:2], marker="+", ms=8, mew=1.2, color=color, zorder=5)
-    contact = _body_to_world(state, [[-slider.a / 2, state[3]]])[0]
-    ax.plot(*contact, marker="o", ms=5, mfc=PUSHER_COLOR, mec="black", mew=0.6, zorder=7)
+    ax.add_patch(Circle(pusher_centre(state, slider, radius, gap), radius, fc=PUSHER_COLOR, ec="black", lw=0.6,
+                        zorder=7))
 
 
 # ----------------------------------------------------------------------------
 # 2. errors, contact and inputs over time
 # ----------------------------------------------------------------------------
 def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
-    fig, axes = _new_figure((9.0, 9.5), nrows=4)
+    poses = any(len(g["goal"]) == 3 for g in goals_of(summary, scenario)) and summary.get("scenario") != "track"
+    fig, axes = _new_figure((9.0, 11.5 if poses else 9.5), nrows=5 if poses else 4)
     events = _events(summary)
     if summary.get("scenario") == "line":
         _plot_line_errors(axes[0], axes[1], run, summary)
@@ -411,9 +395,9 @@ def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
 
         plot_track_errors(axes[0], axes[1], run, summary, scenario)
     else:
-        _plot_target_errors(axes[0], axes[1], run, summary, scenario)
-    _plot_contact(axes[2], run, slider, summary.get("p_y_max_m"))
-    _plot_inputs(axes[3], run)
+        _plot_target_errors(axes[0], axes[1], run, summary, scenario, axes[2] if poses else None)
+    _plot_contact(axes[-2], run, slider, summary.get("p_y_max_m"))
+    _plot_inputs(axes[-1], run)
     for i, ax in enumerate(axes):
         _mark_events(ax, events, _t_end(run), label_axis=(i == 0))
         ax.grid(True, alpha=0.3)
@@ -463,28 +447,51 @@ def _goal_reached_times(summary) -> list:
     return [g["t_s"] for g in goals if g.get("reached")]
 
 
-def _plot_target_errors(ax_d, ax_th, run: _Run, summary, scenario):
-    goals = summary.get("goals") or [{"goal": list(t)} for t in getattr(scenario, "targets", ())]
+def _plot_target_errors(ax_d, ax_th, run: _Run, summary, scenario, ax_err=None):
+    """Distance to the current goal (log), the heading wrapped to (-180, 180] with each pose's
+    heading over the time it is the current goal, and (poses, ``ax_err``) the heading error to
+    the current goal with the +-angle_tolerance_deg band."""
+    goals = goals_of(summary, scenario)
     pts = np.array([g["goal"][:2] for g in goals], float).reshape(-1, 2)
     tol = float(summary.get("tolerance_m", getattr(scenario, "tolerance", 0.01)))
     t, x = run.t, run.x
     cur = _current_target_index(t, _goal_reached_times(summary), len(pts))
     dist = np.maximum(np.hypot(x[:, 0] - pts[cur, 0], x[:, 1] - pts[cur, 1]), 1e-5)
-    poses = bool(goals) and len(goals[0]["goal"]) == 3
+    heading = run.heading_deg()
     for j in np.unique(cur):  # one segment per goal, so switches are not joined by a line
         m = cur == j
-        ax_d.plot(t[m], dist[m], color=f"C{j % 10}", label=f"to goal {j + 1}")
-        if poses:
-            th = np.radians(goals[j]["goal"][2])
-            th = th + 2 * np.pi * np.round((x[m, 2] - th) / (2 * np.pi))
-            ax_th.plot(t[m], np.degrees(th), color=f"C{j % 10}", ls="--", lw=1.0, label=f"goal {j + 1} heading")
+        color = goal_index_color(j)
+        ax_d.plot(t[m], dist[m], color=color, label=f"to goal {j + 1}")
+        if len(goals[j]["goal"]) == 3:
+            goal_deg = float(np.degrees(wrap(np.radians(goals[j]["goal"][2]))))
+            k = np.flatnonzero(m)  # its own time span: until the next goal's first state
+            span = (t[k[0]], t[min(k[-1] + 1, len(t) - 1)])
+            ax_th.plot(span, (goal_deg, goal_deg), color=color, ls="--", lw=1.6,
+                       label=f"goal {j + 1} heading {goal_deg:+.0f}°")
+            if ax_err is not None:
+                err = np.degrees(wrap(x[m, 2] - np.radians(goal_deg)))
+                ax_err.plot(*break_at_wraps(t[m], err), color=color, label=f"to goal {j + 1}")
     ax_d.axhline(tol, color="tab:green", lw=1.0, ls=":", label=f"tolerance {tol * 1e3:g} mm")
     ax_d.set_yscale("log")
     ax_d.set_ylabel("distance to\ncurrent goal [m]")
     _legend_right(ax_d)
-    ax_th.plot(t, np.degrees(x[:, 2]), color="tab:blue", label="θ")
-    ax_th.set_ylabel("θ [deg]")
+    ax_th.plot(*break_at_wraps(t, heading), color="tab:blue", label="θ, wrapped to (-180°, 180°]")
+    ax_th.set_ylim(-190, 190)
+    ax_th.set_yticks(range(-180, 181, 90))
+    ax_th.set_ylabel("heading θ [deg]")
     _legend_right(ax_th)
+    if ax_err is not None:
+        atol = float(summary.get("angle_tolerance_deg", getattr(scenario, "angle_tolerance_deg", 2.0)))
+        ax_err.axhspan(-atol, atol, color="tab:green", alpha=0.3, label=f"tolerance ±{atol:g}°")
+        ax_err.axhline(0.0, color="black", lw=0.6)
+        # linear inside the tolerance, logarithmic beyond: the band and a 180° error both readable
+        ax_err.set_yscale("symlog", linthresh=atol)
+        ax_err.set_ylim(-200, 200)
+        ticks = sorted({0.0, atol, -atol, 10.0, -10.0, 45.0, -45.0, 180.0, -180.0})
+        ax_err.set_yticks(ticks, [f"{v:+g}" if v else "0" for v in ticks])
+        ax_err.minorticks_off()
+        ax_err.set_ylabel("heading error to\ncurrent goal [deg]")
+        _legend_right(ax_err)
 
 
 def _plot_contact(ax, run: _Run, slider: SliderParams, p_y_max=None):
@@ -520,20 +527,26 @@ def _families_figure(run: _Run, log: RunLog, summary):
     fig, (ax_f, ax_m) = _new_figure((9.0, 5.5), nrows=2)
     fams = [k.family for k in log.ticks]
     fam_names = sorted({f for f in fams if f != "fallback"}) + ["fallback"]
-    _categorical(ax_f, run.tick_t, fams, fam_names, "chosen family")
+    # named by their mode schedules (mpc/families.label), the name in the logs in brackets
+    fam_text = {n: "fallback: no family's QP solved" if n == "fallback" else f"{family_label(n)} [{n}]"
+                for n in fam_names}
+    _categorical(ax_f, run.tick_t, fams, fam_names, "chosen family\n(its mode schedule)", fam_text, family_color)
     modes = [k.plant_mode for k in log.ticks]
     mode_names = list(PLANT_MODES) + sorted(set(modes) - set(PLANT_MODES))
-    _categorical(ax_m, run.tick_t, modes, mode_names, "plant contact mode")
+    _categorical(ax_m, run.tick_t, modes, mode_names, "plant contact mode", {n: n.replace("_", " ") for n in mode_names},
+                 plant_mode_color)
     events = _events(summary)
     for i, ax in enumerate((ax_f, ax_m)):
         _mark_events(ax, events, _t_end(run), label_axis=(i == 0))
     _time_axis(ax_m, run)
-    fig.suptitle(_title(summary, "Family of Modes"), fontsize=11)
+    fig.suptitle(_title(summary, "Family of Modes") + "\nfamily: the contact modes it assumes over the horizon "
+                 "(the first step is applied); plant: the mode the slider was in", fontsize=10)
     return fig
 
 
-def _categorical(ax, t, values, names, ylabel):
-    """Step line + coloured dots of a categorical per-tick signal; tick labels carry counts."""
+def _categorical(ax, t, values, names, ylabel, text, color_of):
+    """Step line + coloured dots of a categorical per-tick signal; each value has its colour
+    (``color_of``, the same in every figure) and its tick label ``text[name]`` with its count."""
     index = {n: i for i, n in enumerate(names)}
     y = np.array([index[v] for v in values], float)
     if y.size:
@@ -541,9 +554,11 @@ def _categorical(ax, t, values, names, ylabel):
         for n, i in index.items():
             m = y == i
             if m.any():
-                ax.scatter(t[m], y[m], s=10, color=f"C{i}", zorder=2)
+                ax.scatter(t[m], y[m], s=10, color=color_of(n), zorder=2)
     counts = {n: sum(1 for v in values if v == n) for n in names}
-    ax.set_yticks(range(len(names)), [f"{n} ({counts[n]})" for n in names])
+    ax.set_yticks(range(len(names)), [f"{text[n]} ({counts[n]})" for n in names], fontsize=8)
+    for tick, n in zip(ax.get_yticklabels(), names):  # the label in its value's colour too
+        tick.set_color(color_of(n))
     ax.set_ylim(-0.5, len(names) - 0.5)
     ax.set_ylabel(ylabel)
     ax.grid(True, axis="x", alpha=0.3)

@@ -7,6 +7,20 @@ import numpy as np
 # ----------------------------------------------------------------------------
 # figure
 # ----------------------------------------------------------------------------
+def error_bars(bins: list[dict]) -> tuple[list, list]:
+    """The lengths [%] below and above each bin's success rate to its 95 % interval's ends (0 for an
+    empty bin).  Never negative, which matplotlib refuses, even for rows written by a version whose
+    interval could miss its own rate by a rounding error."""
+    lo, hi = [], []
+    for b in bins:
+        if not b["runs"] or b["success_rate"] is None or None in b["ci95"]:
+            lo.append(0.0), hi.append(0.0)
+            continue
+        lo.append(max(0.0, 100 * (b["success_rate"] - b["ci95"][0])))
+        hi.append(max(0.0, 100 * (b["ci95"][1] - b["success_rate"])))
+    return lo, hi
+
+
 def plot(rows: list[dict], agg: dict, path: Path) -> Path:
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
@@ -26,8 +40,7 @@ def plot(rows: list[dict], agg: dict, path: Path) -> Path:
         centres = [50 * (b["range"][0] + b["range"][1]) for b in bins]
         width = 100 * (bins[0]["range"][1] - bins[0]["range"][0]) * 0.85
         rates = [100 * (b["success_rate"] or 0) for b in bins]
-        lo = [100 * (b["success_rate"] - b["ci95"][0]) if b["runs"] else 0 for b in bins]
-        hi = [100 * (b["ci95"][1] - b["success_rate"]) if b["runs"] else 0 for b in bins]
+        lo, hi = error_bars(bins)
         a1.bar(centres, rates, width=width, color="tab:green", alpha=0.7, yerr=[lo, hi], capsize=3,
                label="success rate (95 % Wilson interval)")
         for c, b, r in zip(centres, bins, rates):

@@ -45,9 +45,9 @@ def draw_obstacles(ax, scenario, summary, slider):
         ax.add_patch(Circle((x, y), r, fc=OBSTACLE_COLOR, ec="black", alpha=0.45, lw=1.0, zorder=2))
         if margin > 0:
             ax.add_patch(Circle((x, y), r + margin, fc="none", ec=OBSTACLE_COLOR, ls=":", lw=1.0, zorder=2))
-        ax.annotate(f"O{i}", (x, y), ha="center", va="center", fontsize=8, zorder=3)
+        ax.annotate(f"O{i + 1}", (x, y), ha="center", va="center", fontsize=8, zorder=3)  # from 1, as the goals
     handles = [Line2D([], [], ls="none", marker="o", ms=12, mfc=OBSTACLE_COLOR, alpha=0.45, mec="black",
-                      label=f"obstacle (to scale){', margin ring' if margin > 0 else ''}")]
+                      label=f"obstacle O1, O2, ... (to scale){', margin ring' if margin > 0 else ''}")]
     c = summary.get("min_clearance_m")
     if c is not None:
         handles.append(Line2D([], [], color="none", label=f"min clearance {c * 1e3:.1f} mm"

@@ -20,10 +20,12 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 from ..dynamics.params import check_finite, settings_from_dict, settings_to_dict
+from ..dynamics.ranges import Range, check_entries
 
 __all__ = ["DisturbanceSettings", "Disturbance"]
 
@@ -42,12 +44,6 @@ def _nonneg_vector(name: str, v, n: int = 4) -> tuple[float, ...]:
     return vals
 
 
-def _int(name: str, v, lo: int) -> int:
-    if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < lo:
-        raise ValueError(f"{name} must be an integer >= {lo}, got {v!r}")
-    return int(v)
-
-
 def _deg_to_rad(v) -> np.ndarray:
     a = np.array(v, float)
     a[2] = math.radians(a[2])
@@ -64,18 +60,29 @@ class DisturbanceSettings:
     push_max: tuple = (0.0, 0.005, 5.0, 0.0)  # [x m, y m, theta deg, p_y m]
     seed: int = 0
 
+    # Measurement noise of at most 10 cm / 90 deg std (a planned run replans from the measured pose:
+    # noise of metres would plan routes from far outside the workspace every tick); pushes of up
+    # to a metre / half a turn; a delay of up to 1000 periods (a FIFO of that many inputs); pushes
+    # at most 1000 Hz and at most one per control period (config._check_consistent:
+    # pushes_rate_hz <= 1 / mpc.h), so that the pushes drawn up front stay bounded; any seed a
+    # TOML integer can hold.
+    RANGES: ClassVar[dict] = {
+        "noise_std": (Range(0.0, 0.1, "m"), Range(0.0, 0.1, "m"), Range(0.0, 90.0, "deg"), Range(0.0, 0.1, "m")),
+        "delay_ticks": Range(0, 1000, "ticks", integer=True), "pushes_rate_hz": Range(0.0, 1000.0, "Hz"),
+        "push_max": (Range(0.0, 1.0, "m"), Range(0.0, 1.0, "m"), Range(0.0, 180.0, "deg"), Range(0.0, 0.5, "m")),
+        "seed": Range(0, 2**63 - 1, integer=True)}
+
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
-        set_("noise_std", _nonneg_vector("noise_std", self.noise_std))
-        set_("delay_ticks", _int("delay_ticks", self.delay_ticks, 0))
-        rate = check_finite("pushes_rate_hz", self.pushes_rate_hz)
-        if rate < 0:
-            raise ValueError(f"pushes_rate_hz must be >= 0, got {self.pushes_rate_hz!r}")
+        r = self.RANGES
+        set_("noise_std", check_entries("noise_std", _nonneg_vector("noise_std", self.noise_std), r["noise_std"]))
+        set_("delay_ticks", r["delay_ticks"].check("delay_ticks", self.delay_ticks))
+        rate = r["pushes_rate_hz"].check("pushes_rate_hz", self.pushes_rate_hz)
         set_("pushes_rate_hz", rate)
-        set_("push_max", _nonneg_vector("push_max", self.push_max))
+        set_("push_max", check_entries("push_max", _nonneg_vector("push_max", self.push_max), r["push_max"]))
         if rate > 0 and not any(self.push_max):
             raise ValueError(f"push_max must not be all zero when pushes_rate_hz > 0, got {list(self.push_max)}")
-        set_("seed", _int("seed", self.seed, 0))
+        set_("seed", r["seed"].check("seed", self.seed))
 
     @property
     def active(self) -> bool:
@@ -93,6 +100,15 @@ class DisturbanceSettings:
         return Disturbance(self, h, duration)
 
 
+def check_pushes_rate(rate_hz: float, h: float, where: str = "disturbance.pushes_rate_hz") -> None:
+    """At most one push per control period: ValueError naming the key, the value and the bound.
+    (A push acts at the next tick anyway, so a faster rate only piles up jumps in one tick; at
+    1e308 Hz drawing the pushes up front would never end.)"""
+    if rate_hz > 1.0 / h:
+        raise ValueError(f"{where} must be in [0, 1 / mpc.h] = [0, {1.0 / h:g}] Hz (at most one push per "
+                         f"control period), got {rate_hz!r}")
+
+
 class Disturbance:
     """The disturbance process of one run: deterministic given the settings' seed.
 
@@ -102,6 +118,7 @@ class Disturbance:
     """
 
     def __init__(self, settings: DisturbanceSettings, h: float, duration: float):
+        check_pushes_rate(settings.pushes_rate_hz, h)  # the pushes drawn below stay bounded
         self.settings, self.h = settings, float(h)
         noise_seq, push_seq = np.random.SeedSequence(settings.seed).spawn(2)
         self._noise_rng = np.random.default_rng(noise_seq)

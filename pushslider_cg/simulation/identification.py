@@ -40,6 +40,8 @@ one to quote when the plant is not the model (the Jacobian interval is then far 
 """
 from __future__ import annotations
 
+import json
+
 import csv
 import io
 import math
@@ -624,6 +626,8 @@ def to_toml(result: Identification, command: str = "") -> str:
                          + (f"  # identified, 95 % [{ci[0]:.5g}, {ci[1]:.5g}]" if ci else "  # identified"))
         elif e is not None:
             lines.append(f"{k} = {v!r}  # not identified ({e.note}): the prior")
+        elif v is None:  # an unset optional key (the vertices of a named shape): its default applies
+            continue
         else:
-            lines.append(f"{k} = {v!r}  # assumed")
+            lines.append(f"{k} = {json.dumps(v) if isinstance(v, (str, tuple, list)) else repr(v)}  # assumed")
     return "\n".join(lines) + "\n"

@@ -13,8 +13,10 @@ slider's c).  Every plant has ``step(x, u, h, substeps) -> StepResult``.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields
+from typing import ClassVar
 
-from ..dynamics.params import SliderParams, check_positive, settings_from_dict, settings_to_dict
+from ..dynamics.params import SliderParams, settings_from_dict, settings_to_dict
+from ..dynamics.ranges import Range
 from ..user_input import did_you_mean
 
 ENGINES = ("quasistatic", "mujoco")
@@ -41,18 +43,25 @@ class PlantSettings:
     pusher_radius: float = 0.005
     timestep: float = 0.001
 
+    # RK4 sub-steps and MuJoCo steps per period stay countable (at most 1000 sub-steps, a MuJoCo
+    # step no finer than 10 us: 1e5 steps per period of 1 s); a slider up to 1 m high, a pusher
+    # up to 10 cm in radius; a MuJoCo step of at most 10 ms (contacts need fine steps).
+    RANGES: ClassVar[dict] = {"substeps": Range(1, 1000, "sub-steps per period", integer=True),
+                              "height": Range(0.0, 1.0, "m", lo_open=True),
+                              "pusher_radius": Range(0.0, 0.1, "m", lo_open=True),
+                              "timestep": Range(1e-5, 0.01, "s")}
+
     def __post_init__(self):
         for name, choices in (("engine", ENGINES), ("limit_surface", LIMIT_SURFACES), ("support", SUPPORTS)):
             value = getattr(self, name)
             if not (isinstance(value, str) and value in choices):  # "plant." is prefixed by from_dict
                 raise ValueError(f"{name} must be one of {list(choices)}, got {value!r}{did_you_mean(value, choices)}")
-        n = self.substeps
-        if isinstance(n, bool) or not isinstance(n, int) or n < 1:  # TOML integers are int
-            raise ValueError(f"substeps must be an integer >= 1, got {n!r}")
+        object.__setattr__(self, "substeps", self.RANGES["substeps"].check("substeps", self.substeps))
+        top = self.RANGES["timestep"].hi
+        if isinstance(self.timestep, (int, float)) and not isinstance(self.timestep, bool) and self.timestep > top:
+            raise ValueError(f"timestep must be at most {top:g} s (contacts need fine steps), got {self.timestep!r}")
         for name in ("height", "pusher_radius", "timestep"):
-            object.__setattr__(self, name, check_positive(name, getattr(self, name)))
-        if self.timestep > 0.01:
-            raise ValueError(f"timestep must be at most 0.01 s (contacts need fine steps), got {self.timestep!r}")
+            object.__setattr__(self, name, self.RANGES[name].check(name, getattr(self, name)))
 
     @classmethod
     def from_dict(cls, d: dict | None, where: str = "plant") -> "PlantSettings":

@@ -22,11 +22,15 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from ..dynamics.params import check_finite, check_numbers, check_positive
+from ..dynamics import ranges as rg
+from ..dynamics.ranges import Range, check_count, check_entries
 from ..planning.planner import PlannerSettings, check_goals, plan_path, primitives
 from ..planning.tracking import PathTracker
 from ..user_input import check_choice, check_known
 from ..planning.obstacles import check_obstacles, plan_clear_route
 from .track import TRACK_KEYS, TrackScenario
+from ..planning.faces import FacePlanner, FacePlannerSettings
+from .face_switching import FaceContact, FaceRoute, RoutePlan
 
 SCENARIOS = ("line", "targets", "poses", "track")
 # SCENARIO_KEYS (below the scenario classes, whose fields they are): the keys a user may set
@@ -87,12 +91,16 @@ class LineScenario(_ConfiguredStart):
     duration: float = 6.0
     x0: tuple = (0.0, 0.0, 0.0, 0.0)
 
+    # a straight push at 0.1 mm/s to 1 m/s (within the MPC's input bounds: config._check_consistent)
+    RANGES = {"velocity": Range(1e-4, 1.0, "m/s"), "perturbation": rg.JUMP, "perturb_at_x": rg.POSITION,
+              "duration": rg.DURATION, "x0": rg.STATE}
+
     def __post_init__(self):
-        self.velocity = check_positive("scenario.velocity", self.velocity)
-        self.duration = check_positive("scenario.duration", self.duration)
-        self.perturb_at_x = check_finite("scenario.perturb_at_x", self.perturb_at_x)
-        self.perturbation = check_numbers("scenario.perturbation", self.perturbation, 4)
-        self.x0 = check_numbers("scenario.x0", self.x0, 4)
+        r = self.RANGES
+        for k in ("velocity", "duration", "perturb_at_x"):
+            setattr(self, k, r[k].check(f"scenario.{k}", getattr(self, k)))
+        for k in ("perturbation", "x0"):
+            setattr(self, k, check_entries(f"scenario.{k}", check_numbers(f"scenario.{k}", getattr(self, k), 4), r[k]))
         self.reset()
 
     def reset(self):
@@ -151,31 +159,98 @@ class _GoalScenario(_ConfiguredStart):
     replan_angle_deg: float = 45.0
     obstacles: tuple = ()  # [[x m, y m, r m], ...] circles the footprint keeps clear of (obstacles.py)
     margin: float = 0.0  # m, extra clearance of the planned route
+    planner: str = "dubins"  # "dubins": one face at its centre; "faces": any face, off-centre, switches (faces.py)
 
     with_heading = False
 
+    # velocity, turn_fraction, approach_length: the planner's (PlannerSettings.RANGES); goals inside
+    # the workspace, at most rg.MAX_GOALS of them (and as many obstacles); the plan's size for them
+    # is bounded before planning (check_plan_size)
+    RANGES = {"tolerance": Range(0.0, 1.0, "m", lo_open=True),
+              "angle_tolerance_deg": Range(0.0, 180.0, "deg", lo_open=True), "duration": rg.DURATION,
+              "velocity": PlannerSettings.RANGES["speed"], "x0": rg.STATE, "perturbation": rg.JUMP,
+              "perturb_at_s": rg.START_TIME, "turn_fraction": PlannerSettings.RANGES["turn_fraction"],
+              "approach_length": PlannerSettings.RANGES["approach_length"],
+              "replan_distance": Range(0.0, 1.0, "m", lo_open=True),
+              "replan_angle_deg": Range(0.0, 180.0, "deg", lo_open=True), "obstacles": rg.OBSTACLE,
+              "margin": rg.MARGIN, "targets": (rg.POSITION, rg.POSITION),
+              "poses": (rg.POSITION, rg.POSITION, rg.HEADING_DEG)}
+
+    def _check_goal_ranges(self, key: str, goals) -> None:
+        check_count(f"scenario.{key}", goals, rg.MAX_GOALS)
+        for i, g in enumerate(goals):
+            check_entries(f"scenario.{key}[{i}]", g, self.RANGES[key])
+
     def _validate_common(self):
-        self.velocity = check_positive("scenario.velocity", self.velocity)
-        self.duration = check_positive("scenario.duration", self.duration)
-        self.tolerance = check_positive("scenario.tolerance", self.tolerance)
-        self.angle_tolerance_deg = check_positive("scenario.angle_tolerance_deg", self.angle_tolerance_deg)
-        self.x0 = check_numbers("scenario.x0", self.x0, 4)
-        self.perturbation = check_numbers("scenario.perturbation", self.perturbation, 4)
-        self.perturb_at_s = check_finite("scenario.perturb_at_s", self.perturb_at_s)
-        if self.perturb_at_s < 0:
-            raise ValueError(f"scenario.perturb_at_s must be >= 0, got {self.perturb_at_s!r}")
+        r = self.RANGES
+        for k in ("velocity", "duration", "tolerance", "angle_tolerance_deg", "perturb_at_s", "replan_distance",
+                  "replan_angle_deg"):
+            setattr(self, k, r[k].check(f"scenario.{k}", getattr(self, k)))
+        for k in ("x0", "perturbation"):
+            setattr(self, k, check_entries(f"scenario.{k}", check_numbers(f"scenario.{k}", getattr(self, k), 4), r[k]))
         if self.reference not in REFERENCES:
             raise ValueError(f"scenario.reference must be one of {list(REFERENCES)}, got {self.reference!r}")
-        self.replan_distance = check_positive("scenario.replan_distance", self.replan_distance)
-        self.replan_angle_deg = check_positive("scenario.replan_angle_deg", self.replan_angle_deg)
         try:
             self.planner_settings = PlannerSettings(speed=self.velocity, turn_fraction=self.turn_fraction,
                                                     approach_length=self.approach_length)
         except ValueError as e:
             raise ValueError(str(e).replace("planner.", "scenario.", 1)) from None
         self.obstacles, self.margin = check_obstacles(self.obstacles, self.margin)  # obstacles.py
+        check_count("scenario.obstacles", self.obstacles, rg.MAX_OBSTACLES)
+        for i, o in enumerate(self.obstacles):
+            check_entries(f"scenario.obstacles[{i}]", o, r["obstacles"])
+        self.margin = r["margin"].check("scenario.margin", self.margin)
+        self.planner = check_choice("scenario.planner", self.planner, PLANNERS)
+        if self.planner == "faces":
+            if self.reference != "path":
+                raise ValueError('scenario.planner = "faces" plans a path: it needs scenario.reference = "path"')
+            if self.obstacles:
+                raise ValueError('scenario.planner = "faces" does not avoid obstacles yet: use planner = "dubins" '
+                                 "with obstacles")
+            self.face_settings = FacePlannerSettings(speed=self.velocity, turn_fraction=self.turn_fraction,
+                                                     approach_length=self.approach_length)
+        self.contact = FaceContact()  # the face the pusher is on (face_switching.py), shared with the wrappers
+        self._face_planner = None
         self._slider, self._mpc, self._model_now = None, None, None
         self.reset()
+
+    def check_with(self, plant, model, mpc) -> None:
+        """The checks that need the slider and the MPC settings (config._check_consistent): the
+        start clear of the obstacles; the planned nominal of a bounded size (a speed outside the
+        input bounds is config's message, next)."""
+        if self.obstacles:
+            from ..planning.obstacles import check_start
+
+            check_start(self.initial_state(), self.obstacles, 0.0, plant.a, plant.b)
+        if self.reference != "path" or not mpc.v_n_min <= self.velocity <= mpc.v_n_max:
+            return
+        t, radius = self.plan_duration_bound(model, mpc)
+        steps = t / mpc.h
+        if steps > MAX_PLAN_SAMPLES:
+            raise ValueError(f"the plan through the {len(self.goals)} goals could take up to {t:.4g} s "
+                             f"({steps:,.0f} periods of mpc.h = {mpc.h:g} s; turning radius {radius:.3g} m at "
+                             f"scenario.velocity = {self.velocity:g} m/s, scenario.turn_fraction = "
+                             f"{self.turn_fraction:g}), more than the {MAX_PLAN_SAMPLES:,} periods a plan may hold: "
+                             f"bring the goals closer or raise scenario.velocity, scenario.turn_fraction or mpc.h")
+
+    def plan_duration_bound(self, slider, mpc) -> tuple[float, float]:
+        """An upper bound (s) on the duration of the nominal the planner makes (the plan and its
+        replans are sampled at mpc.h over their whole length), and the turning radius (m).
+
+        A Dubins path between two poses is at most its chord plus 6 pi r (three full turns when
+        the poses are within 4 r, else two turns and a straight of at most the chord + 2 r); the
+        planner steers the point P, r_x ahead of the centre (2 r_x more per leg); then the approach
+        straight, a replan after the scripted jump and a detour round each obstacle (its
+        circumference, widened by the footprint and the margin), each with its own turns."""
+        prim = primitives(slider, self.planner_settings, mpc)
+        r, r_x = abs(prim.radius), abs(prim.r_x)
+        per_leg = 6.0 * math.pi * r + 2.0 * r_x
+        points = [self.initial_state()[:2]] + [np.asarray(g.xy, float) for g in self.goals]
+        length = sum(math.dist(a, b) + per_leg for a, b in zip(points, points[1:]))
+        length += 2.0 * self.approach_length + math.hypot(*self.perturbation[:2]) + per_leg
+        foot = math.hypot(slider.a, slider.b)
+        length += sum(2.0 * math.pi * (o[2] + foot + self.margin) + per_leg for o in self.obstacles)
+        return length / prim.speed_p, r
 
     # ---- set-up -------------------------------------------------------
     def attach(self, slider, mpc, model_now=None) -> None:
@@ -199,6 +274,9 @@ class _GoalScenario(_ConfiguredStart):
         self._plan_first_goal = 0
         self._last_goal_pos = None  # distance to the last goal at the previous tick
         self.deviations: list = []  # (t, position m, heading rad) from the nominal, each tick
+        self.route = None  # FaceRoute of planner = "faces"
+        if hasattr(self, "contact"):
+            self.contact.face, self.contact.command = 0, None
 
     # ---- goals --------------------------------------------------------
     def _goal_error(self, x, i) -> tuple[float, float | None]:
@@ -269,6 +347,13 @@ class _GoalScenario(_ConfiguredStart):
             self.perturbed_at = t
             x = x + self.delta()
             events.append(f"perturbation {list(self.perturbation)} at t = {t:.2f} s")
+        if self.route is not None and not self.done():  # face plans: phase ends, relocations
+            x, e, started = self.route.advance(t, x)
+            if e:
+                events.append(e)
+            if started and self.route.start_off_plan(x):
+                self._replan(t, x, "off the next push's planned start")
+            self.tracker = self.route.tracker
         self._last_x, self._last_t = np.array(x, float), t
         return x, ("; ".join(events) or None)
 
@@ -285,6 +370,8 @@ class _GoalScenario(_ConfiguredStart):
     def nominal(self, t: float, x: np.ndarray, N: int, h: float):
         if self.reference == "paper":
             return straight_nominal(x[:2], self.heading(x), self.velocity, N, h)
+        if self.planner == "faces":
+            return self._face_nominal(t, x, N, h)
         if self.tracker is None:
             self._replan(t, x, "initial plan")
         self._now = t
@@ -337,8 +424,43 @@ class _GoalScenario(_ConfiguredStart):
             self._cone_key, self._cone_value = key, turn / (gamma_now * self.planner_settings.speed)
         return self._cone_value
 
+    def _face_nominal(self, t, x, N, h):
+        """The nominal of a face plan: the current push's window, or rest while the pusher moves."""
+        if self.route is None:
+            self._replan(t, x, "initial plan")
+        pos, ang = self.route.deviation(x)
+        if pos > self.replan_distance or math.degrees(ang) > self.replan_angle_deg:
+            self._replan(t, x, f"{pos * 1e3:.1f} mm, {math.degrees(ang):.1f} deg off the nominal")
+            pos, ang = self.route.deviation(x)
+        self.deviations.append((t, pos, ang))
+        Xs, Us = self.route.window(x, N, h)
+        self.tracker = self.route.tracker
+        return Xs, Us
+
+    def _replan_faces(self, t, x) -> None:
+        from ..dynamics.geometry import shape_of
+
+        if self._face_planner is None or self._face_planner.slider != self._slider:
+            self._face_planner = FacePlanner(shape_of(self._slider), self._slider, self._mpc, self.face_settings)
+            self.contact.psi = {f.index: f.psi for f in self._face_planner.shape.faces}
+        if self.route is None:
+            self.route = FaceRoute(self._face_planner, self.contact, self._mpc.h, self._mpc.N)
+        sched = self.route.replan(t, x, self.goals[self.current:])
+        self.tracker = self.route.tracker
+        return RoutePlan.of(sched, self._mpc.h)
+
     def _replan(self, t, x, why: str) -> None:
         remaining = self.goals[self.current:]
+        if self.planner == "faces":
+            plan = self._replan_faces(t, x)
+            self._plan_first_goal = self.current
+            self.plan = plan
+            self.plans.append((t, plan))
+            if self.initial_plan_s is None:
+                self.initial_plan_s = plan.plan_time_s
+            else:
+                self.replans.append((t, plan.plan_time_s, why))
+            return
         self._plan_slider = self._slider if self._model_now is None else self._model_now()
         self._cone_key = None
         # the same turn fraction of the adapted model's cone: at 0.85 instead of 0.6 the exact limit
@@ -370,6 +492,10 @@ class _GoalScenario(_ConfiguredStart):
 
 
 REFERENCES = ("path", "paper")
+# Control periods one planned nominal may hold (~100 MB of samples); the default targets plan
+# holds ~850 and its bound (plan_duration_bound) ~7,900
+MAX_PLAN_SAMPLES = 1_000_000
+PLANNERS = ("dubins", "faces")  # planner.py (one face, at its centre) or faces.py (any face, switches)
 STALL_S = 0.6  # s without progress along the nominal that count as stalled
 # Replan when the plan's turns use more than this of the adapted model's motion cone (a corner-supported
 # box's cone is ~0.7 of the uniform one: the default plan's 0.6 then uses 0.86 of it, which tracks; with
@@ -387,6 +513,7 @@ class TargetsScenario(_GoalScenario):
     def __post_init__(self):
         self.goals = check_goals(self.targets, "scenario.targets", with_heading=False)
         self.targets = tuple(g.xy for g in self.goals)
+        self._check_goal_ranges("targets", self.targets)
         self._validate_common()
 
 
@@ -404,6 +531,7 @@ class PosesScenario(_GoalScenario):
     def __post_init__(self):
         self.goals = check_goals(self.poses, "scenario.poses", with_heading=True)
         self.poses = tuple((g.xy[0], g.xy[1], round(math.degrees(g.theta), 9)) for g in self.goals)
+        self._check_goal_ranges("poses", self.poses)
         self._validate_common()
 
 

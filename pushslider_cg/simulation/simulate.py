@@ -116,7 +116,6 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
     if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
         raise ValueError(f"substeps must be an integer >= 1, got {substeps!r}")
     h, N = controller.settings.h, controller.settings.N
-    half_face = 0.5 * plant.params.b
     dist = None
     if disturbance is not None and getattr(disturbance, "active", True):
         dist = disturbance.start(h, scenario.duration)
@@ -139,7 +138,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
         if scenario.done():
             log.stop("targets_reached", "all goals reached")
             break
-        if abs(x[3]) > half_face:  # e.g. a push or the scripted perturbation moved it off
+        if abs(x[3]) > 0.5 * plant.params.b:  # (the active face's, in a face-switching run) e.g. a push or the scripted perturbation moved it off
             _left_face(log, x, t)
             break
         x_meas = x if dist is None else dist.measure(x)
@@ -351,6 +350,12 @@ def goal_summary(log: RunLog, scenario) -> dict:
     else:
         out["final_distance_m"], out["final_error"] = None, None
     out.update(planning_summary(log, scenario))
+    route = getattr(scenario, "route", None)
+    if route is not None:  # planner = "faces": the face switches made (faces numbered from 1, as printed)
+        out["planner"] = "faces"
+        out["face_switches"] = len(route.switches)
+        out["faces_used"] = sorted({f + 1 for _, f in route.faces} | {1})
+        out["switch_times_s"] = [round(t, 4) for t, _, _ in route.switches]
     if getattr(scenario, "obstacles", ()):  # the smallest clearance reached; a hit is a failure (obstacles.py)
         from ..planning.obstacles import clearance_summary
 

@@ -29,7 +29,9 @@ import numpy as np
 
 from ..planning import references as refs
 from ..planning.obstacles import check_obstacles, check_start, clearance_summary, min_clearance
-from ..dynamics.params import check_finite, check_numbers, check_positive
+from ..dynamics.params import check_finite, check_numbers
+from ..dynamics import ranges as rg
+from ..dynamics.ranges import Range, check_count, check_entries
 
 SETTLE_S = 2.0  # the errors are judged after this long (the start of the reference)
 REST_S = 1.0  # the run lasts the reference and this long at rest at its end
@@ -60,17 +62,31 @@ class TrackScenario:
     obstacles: tuple = ()
     margin: float = 0.0
 
+    # A reference of 1 cm to 10 m (its samples grow with size x laps: DENSE_PER_LAP per lap), at most
+    # 100 laps; a speed down to 0.1 mm/s (how much of it is planned is bounded: MAX_PLAN_STEPS);
+    # the rest as the other scenarios (dynamics/ranges.py)
+    RANGES = {"size": Range(0.01, 10.0, "m"), "speed": Range(1e-4, 1.0, "m/s"),
+              "laps": Range(1, 100, "laps", integer=True), "duration": rg.DURATION,
+              "tolerance": Range(0.0, 1.0, "m", lo_open=True), "turn_fraction": Range(0.05, 0.99),
+              "x0": rg.STATE, "perturbation": rg.JUMP, "perturb_at_s": rg.START_TIME, "obstacles": rg.OBSTACLE,
+              "margin": rg.MARGIN}
+
     def __post_init__(self):
         from ..user_input import check_choice
 
+        r = self.RANGES
         check_choice("scenario.reference", self.reference, refs.KINDS)
-        self.speed = check_positive("scenario.speed", self.speed)
-        if isinstance(self.laps, bool) or not isinstance(self.laps, (int, np.integer)) or self.laps < 1:
-            raise ValueError(f"scenario.laps must be an integer >= 1, got {self.laps!r}")
-        self.tolerance = check_positive("scenario.tolerance", self.tolerance)
+        for key in ("speed", "laps", "tolerance"):
+            setattr(self, key, r[key].check(f"scenario.{key}", getattr(self, key)))
         k = check_finite("scenario.turn_fraction", self.turn_fraction)
         if not 0.0 < k < 1.0:
             raise ValueError(f"scenario.turn_fraction must lie in (0, 1), got {self.turn_fraction!r}")
+        self.turn_fraction = r["turn_fraction"].check("scenario.turn_fraction", k)
+        if self.size is not None and self.reference != "file":  # a number, or an ellipse's [width, height]
+            sizes = self.size if isinstance(self.size, (list, tuple)) else [self.size]
+            for i, v in enumerate(sizes):
+                if isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0:  # else refs.check_size says
+                    r["size"].check("scenario.size" + (f"[{i}]" if sizes is self.size else ""), v)
         if self.reference == "file":
             if not isinstance(self.path, str) or not self.path:
                 raise ValueError(f"scenario.path must name a waypoints CSV file for reference = \"file\", "
@@ -86,15 +102,21 @@ class TrackScenario:
             raise ValueError(f"scenario.reference lasts {self.ref.duration:.2f} s ({self.ref.length:.3f} m at "
                              f"{self.speed:g} m/s): the errors are judged after the first {SETTLE_S:g} s, so it must "
                              f"last longer (a longer path or a lower scenario.speed)")
-        # the run's length: the reference and REST_S at rest at its end, unless set
+        # the run's length: the reference and REST_S at rest at its end, unless set (a derived one is
+        # bounded by what check_with lets be planned: MAX_PLAN_STEPS)
         self.duration = self.ref.duration + REST_S if self.duration is None else \
-            check_positive("scenario.duration", self.duration)
-        self.x0 = None if self.x0 is None else check_numbers("scenario.x0", self.x0, 4)
-        self.perturbation = check_numbers("scenario.perturbation", self.perturbation, 4)
-        self.perturb_at_s = check_finite("scenario.perturb_at_s", self.perturb_at_s)
-        if self.perturb_at_s < 0:
-            raise ValueError(f"scenario.perturb_at_s must be >= 0, got {self.perturb_at_s!r}")
+            r["duration"].check("scenario.duration", self.duration)
+        self.x0 = None if self.x0 is None else check_entries("scenario.x0", check_numbers("scenario.x0", self.x0, 4),
+                                                             r["x0"])
+        self.perturbation = check_entries("scenario.perturbation",
+                                          check_numbers("scenario.perturbation", self.perturbation, 4),
+                                          r["perturbation"])
+        self.perturb_at_s = r["perturb_at_s"].check("scenario.perturb_at_s", self.perturb_at_s)
         self.obstacles, self.margin = check_obstacles(self.obstacles, self.margin)
+        check_count("scenario.obstacles", self.obstacles, rg.MAX_OBSTACLES)
+        for i, o in enumerate(self.obstacles):
+            check_entries(f"scenario.obstacles[{i}]", o, r["obstacles"])
+        self.margin = r["margin"].check("scenario.margin", self.margin)
         self._slider, self._mpc, self.feasible = None, None, None
         self.reset()
 

@@ -41,14 +41,17 @@ def _pct(values) -> dict:
 
 
 def wilson(k: int, n: int, z: float = 1.96) -> list:
-    """95 % Wilson score interval of a success rate k / n."""
+    """95 % Wilson score interval of a success rate k / n; it always contains k / n."""
     if n == 0:
         return [None, None]
     p = k / n
     d = 1 + z * z / n
     c = (p + z * z / (2 * n)) / d
     w = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return [max(0.0, c - w), min(1.0, c + w)]
+    # exact arithmetic puts p inside [c - w, c + w] (the ends are 0 and 1 at k = 0 and k = n), but
+    # rounding gives e.g. c + w = 0.9999999999999999 for 6 / 6: an interval that excludes its own
+    # point estimate (and a negative error bar in sweep.png), so the ends are held to p
+    return [min(p, max(0.0, c - w)), max(p, min(1.0, c + w))]
 
 
 def _bins(rows, key: str, half: float, n_bins: int = 6) -> list:
