@@ -284,6 +284,11 @@ class DaskEngine:
 
     def __exit__(self, exc_type=None, *exc):
         if exc_type is not None and self.cluster is not None:
+            # killed workers make distributed log their closed connections with a traceback (at
+            # INFO, from its background threads, after the sweep has said it was interrupted):
+            # nothing a user can act on, so its logs are silenced from here on
+            for name in ["distributed"] + [n for n in logging.root.manager.loggerDict if n.startswith("distributed.")]:
+                logging.getLogger(name).setLevel(logging.CRITICAL)
             # an interrupted sweep must not wait for the runs in flight (a LocalCluster closes
             # gracefully: seconds): its own worker processes are stopped first
             for nanny in list(getattr(self.cluster, "workers", {}).values()):
