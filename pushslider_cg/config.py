@@ -115,6 +115,11 @@ class RunConfig:
             ms = MIQPSettings.from_dict(self.miqp)
             ms.block_lengths(ms.N or mpc.N)  # miqp.blocks against the horizon the MIQP gets
         _check_consistent(sc, plant, model, mpc, self.disturbance_settings())
+        if getattr(sc, "planner", None) == "faces":
+            _check_faces(self, plant, model)
+        if getattr(sc, "obstacles", ()) and model.shape != "rectangle":
+            raise ValueError(f"scenario.obstacles need a rectangular slider (the clearance is the a x b footprint's); "
+                             f"model.shape = {model.shape!r}")
         return self
 
     def resolved(self) -> dict:
@@ -161,6 +166,37 @@ def make_controller(cfg: RunConfig, slider: SliderParams | None = None, settings
         miqp.require_bonmin()
     return miqp.MIQPController(slider=slider, settings=settings, miqp=ms)
 
+
+
+def _check_faces(cfg: RunConfig, plant: SliderParams, model: SliderParams) -> None:
+    """What a face-switching run needs: the FOM, a quasi-static plant, one shape in plant and model."""
+    ps = cfg.plant_settings()
+    if cfg.mode != "fom":
+        raise ValueError('scenario.planner = "faces" runs with --mode fom (the MIQP pushes one face)')
+    if ps.engine == "mujoco" and plant.shape != "rectangle":
+        raise ValueError('scenario.planner = "faces" on MuJoCo needs a rectangle (its scene is a box); '
+                         f"plant.shape = {plant.shape!r}")
+    if (plant.shape, plant.vertices, plant.scale) != (model.shape, model.vertices, model.scale):
+        raise ValueError('scenario.planner = "faces" needs the same shape in [plant] and [model] (their faces are '
+                         f"matched by number): plant.shape = {plant.shape!r}, model.shape = {model.shape!r}")
+    if ps.limit_surface == "exact" and plant.shape != "rectangle":
+        raise ValueError('scenario.planner = "faces" with plant.limit_surface = "exact" needs a rectangle (the exact '
+                         f"limit surface's support is the rectangle a x b); plant.shape = {plant.shape!r}")
+
+
+def face_switching(cfg: RunConfig, scenario, controller, plant):
+    """The controller and plant of a run: those given, or, for ``scenario.planner = "faces"``,
+    one controller and one plant per face of the shapes, wired to the scenario's active face
+    (``simulation/face_switching.py``); refused for the MIQP and the MuJoCo plant."""
+    if getattr(scenario, "planner", None) != "faces":
+        return controller, plant
+    from .dynamics.geometry import shape_of
+    from .simulation.face_switching import face_loop
+    from .simulation.plants import make_plant
+
+    ps = cfg.plant_settings()
+    return face_loop(scenario, lambda s, m: make_controller(cfg, s, m), lambda p: make_plant(p, ps),
+                     cfg.model_params(), cfg.plant_params(), controller.settings, shape_of)
 
 
 def section_keys(scenario_name: str = "line", with_miqp: bool = False) -> dict:

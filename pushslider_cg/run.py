@@ -117,9 +117,9 @@ make_controller = config_mod.make_controller  # the controller a configuration n
 def write_trajectory(path: Path, log) -> None:
     with path.open("w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["t", "x", "y", "theta", "p_y", "v_n", "v_t", "family", "plant_mode", "tick_ms", "fallback"])
-        for k in log.ticks:
-            w.writerow([f"{k.t:.4f}", *(f"{v:.9g}" for v in k.x), *(f"{v:.9g}" for v in k.u),
+        w.writerow(["t", "x", "y", "theta", "p_y", "face", "v_n", "v_t", "family", "plant_mode", "tick_ms", "fallback"])
+        for k in log.ticks:  # face: numbered from 1, as everything a user sees (Tick.face counts from 0)
+            w.writerow([f"{k.t:.4f}", *(f"{v:.9g}" for v in k.x), k.face + 1, *(f"{v:.9g}" for v in k.u),
                         k.family, k.plant_mode, f"{k.tick_s * 1e3:.4f}", k.fallback or ""])
 
 
@@ -309,13 +309,7 @@ def _run(cfg, args, claimed, record: dict) -> int:
         print(line, file=sys.stderr)
     plant_settings = cfg.plant_settings()
     plant = make_plant(plant_params, plant_settings)
-    if getattr(scenario, "planner", None) == "faces":  # one controller and plant per face (face_switching.py)
-        from .dynamics.geometry import shape_of
-        from .simulation.face_switching import face_loop
-
-        controller, plant = face_loop(scenario, lambda s, m: make_controller(cfg, s, m),
-                                      lambda p: make_plant(p, plant_settings), cfg.model_params(), plant_params,
-                                      settings, shape_of)
+    controller, plant = config_mod.face_switching(cfg, scenario, controller, plant)  # planner = "faces": per face
     print(f"{cfg.scenario_name} scenario, {cfg.mode} controller ({settings.solver}), N = {settings.N}, "
           f"h = {settings.h} s, plant: {plant_settings.label}; writing to {out}/"
           + (f" ({claimed.note})" if claimed.note else ""), file=sys.stderr)

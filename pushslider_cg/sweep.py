@@ -189,9 +189,9 @@ def run_one(task) -> dict:
         sc, plant_params, settings = cfg.make_scenario(), cfg.plant_params(), cfg.mpc_settings()
         plant_settings = cfg.plant_settings()
         cfg.mode = "fom"  # a sweep runs the FOM
-        ctrl = config_mod.make_controller(cfg)
-        log = run_closed_loop(sc, ctrl, make_plant(plant_params, plant_settings), plant_settings.substeps,
-                              disturbance=cfg.disturbance_settings())
+        ctrl, plant = config_mod.face_switching(cfg, sc, config_mod.make_controller(cfg),
+                                                make_plant(plant_params, plant_settings))
+        log = run_closed_loop(sc, ctrl, plant, plant_settings.substeps, disturbance=cfg.disturbance_settings())
         s = summarize(log, sc, "fom", settings.solver)
     except Exception as e:  # noqa: BLE001 - one broken run must not end the sweep
         row.update(success=False, stop_code="error", stop_reason=f"{type(e).__name__}: {e}",

@@ -106,9 +106,9 @@ def test_settings_are_validated():
         config_mod.load(None, ["adapt.noise_std=-1"])
 
 
-def _targets(plant_keys: dict, adapt: bool):
-    cfg = config_mod.load(None, [f"plant.{k}={v}" for k, v in plant_keys.items()] + [f"adapt.estimate_c={str(adapt).lower()}"],
-                          scenario="targets")
+def _targets(plant_keys: dict, adapt: bool, sets=()):
+    cfg = config_mod.load(None, [f"plant.{k}={v}" for k, v in plant_keys.items()] + [f"adapt.estimate_c={str(adapt).lower()}"]
+                          + list(sets), scenario="targets")
     ctrl = config_mod.make_controller(cfg)
     sc = cfg.make_scenario()
     log = run_closed_loop(sc, ctrl, make_plant(cfg.plant_params(), cfg.plant_settings()), cfg.plant_substeps())
@@ -118,8 +118,12 @@ def _targets(plant_keys: dict, adapt: bool):
 def test_on_its_own_model_the_estimate_stays_and_the_run_is_the_same():
     """The plant is the model: the estimate stays at the model's c to 1e-3, and the paper's
     targets are reached as without adaptation (errors within 0.05 mm of each other)."""
-    with_adapt, ctrl = _targets({}, True)
-    without, _ = _targets({}, False)
+    # the first of the paper's targets only (a turn and 5 s of estimation): the three took ~6 s of the
+    # default run; the slow tests below run all three with a wrong c
+    first = ["scenario.targets=[[0.23,-0.11]]"]
+    with_adapt, ctrl = _targets({}, True, first)
+    without, _ = _targets({}, False, first)
+    assert len(with_adapt["goals"]) == 1
     assert isinstance(ctrl, AdaptiveController)
     assert ctrl.estimator.c == pytest.approx(ps.SliderParams().c, rel=1e-3)
     assert with_adapt["success"] and without["success"]

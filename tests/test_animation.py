@@ -120,3 +120,78 @@ def test_default_poses_run_gif_is_small(tmp_path):
         assert im.n_frames == 300
     rows = np.loadtxt(folder / "trajectory.csv", delimiter=",", skiprows=1, usecols=3)
     assert np.degrees(rows).max() > 400  # the heading the wrapped panel must bring into (-180, 180]
+
+
+# ----------------------------------------------------------------------------
+# issue 21: the real outline, the pusher on the active face, its moves between faces
+# ----------------------------------------------------------------------------
+def _scene(log, sc, slider, summary=None):
+    from pushslider_cg.report.animation import _Scene, frame_times
+    from pushslider_cg.report.run_files import record_of
+    from pushslider_cg.report.scene import RunArrays
+
+    rec = record_of(log, sc, slider, summary)
+    arrays = RunArrays.from_log(rec.log, rec.summary)
+    return _Scene(arrays, rec.summary, rec.scenario, rec.slider, FPS, frame_times(float(arrays.t[-1])))
+
+
+def test_animation_pusher_on_face_2_of_a_12_by_5_rectangle():
+    """The disc at the contact on the active face (here the second, y = -b/2: p_y runs along -x),
+    by hand: body (-p_y, -b/2 - r), then the slider's pose."""
+    a, b, r = 0.12, 0.05, 0.005
+    x, y, th, p = 0.10, -0.05, 0.7, 0.013
+    log = simulate.RunLog("targets")
+    for k in range(3):
+        log.ticks.append(simulate.Tick(t=0.03 * k, x=np.array([x, y, th, p]), u=np.zeros(2), family="M1",
+                                       plant_mode="stick", tick_s=1e-3, costs={}, face=1))
+    log.final_state, log.final_t = np.array([x, y, th, p]), 0.09
+    scene = _scene(log, scenarios.TargetsScenario(targets=((0.3, 0.0),)), ps.SliderParams(a=a, b=b))
+    scene.show(0.03)
+    bx, by = -p, -b / 2 - r
+    expected = (x + math.cos(th) * bx - math.sin(th) * by, y + math.sin(th) * bx + math.cos(th) * by)
+    assert np.allclose(scene.pusher.center, expected, atol=1e-12)
+    ends = np.c_[scene.face.get_data()]  # the bold face: y = -b/2 from x = -a/2 to +a/2 (either way)
+    body = (ends - [x, y]) @ np.array([[math.cos(th), -math.sin(th)], [math.sin(th), math.cos(th)]])
+    assert np.allclose(sorted(body[:, 0]), [-a / 2, a / 2]) and np.allclose(body[:, 1], -b / 2)
+    assert len(scene.outline.get_xdata()) == 5  # the closed 12 x 5 box
+
+
+def test_animation_moves_the_pusher_along_its_path_round_the_slider(tmp_path):
+    from face_run import face_run
+
+    log, summary, sc, slider = face_run()
+    scene = _scene(log, sc, slider, summary)
+    (reloc,) = scene.relocs
+    (_, path_arts, switch_arts), = scene.reloc_arts
+    path = np.c_[path_arts[0].get_data()]
+    t_mid = 0.5 * (reloc.t_start + reloc.t_switch)
+    scene.show(t_mid)
+    c = np.asarray(scene.pusher.center)
+    # on the dashed polyline (distance to its nearest segment ~0), away from both its ends
+    d = min(np.linalg.norm(c - (p + np.clip((c - p) @ (q - p) / ((q - p) @ (q - p)), 0, 1) * (q - p)))
+            for p, q in zip(path[:-1], path[1:]))
+    assert d < 1e-9 and np.linalg.norm(c - path[0]) > 0.01 and np.linalg.norm(c - path[-1]) > 0.01
+    assert path_arts[0].get_visible() and not any(a.get_visible() for a in switch_arts)  # not switched yet
+    scene.show(reloc.t_switch + 0.1)
+    assert all(a.get_visible() for a in switch_arts)
+    assert any(getattr(a, "get_text", lambda: "")() == "face 2" for a in switch_arts)
+    # the GIF: drawn, the pusher's colour in the frame halfway through the move
+    gif = ps.animate(log, tmp_path / "faces.gif", scenario=sc, slider=slider, summary=summary)
+    frames = _frames(gif)
+    k = int(round(t_mid * FPS))
+    assert _pixels_near(frames[k], PUSHER_RGB) > 20 and np.abs(frames[k] - frames[0]).sum() > 0
+
+
+def test_a_legend_beside_a_square_scene_is_not_cut():
+    """A T slider and a goal as far up as right: the equal-aspect axes take the figure's width and
+    the legend beside them ran past its edge; the figure is widened (to an even width)."""
+    log = simulate.RunLog("targets")
+    for k in range(3):
+        log.ticks.append(simulate.Tick(t=0.03 * k, x=np.zeros(4), u=np.zeros(2), family="M1", plant_mode="stick",
+                                       tick_s=1e-3, costs={}))
+    log.final_state, log.final_t = np.zeros(4), 0.09
+    scene = _scene(log, scenarios.TargetsScenario(targets=((0.4, 0.4),)), ps.SliderParams(shape="T"))
+    scene.freeze_layout()
+    legend = scene.ax.get_legend().get_window_extent()
+    assert legend.x1 <= scene.fig.bbox.x1 - 1 and scene.ax.yaxis.label.get_window_extent().x0 >= 0
+    assert round(scene.fig.bbox.width) % 2 == 0 and scene.fig.bbox.width >= 512

@@ -67,10 +67,21 @@ def test_config_file_and_overrides(tmp_path):
     (["--set", "scenario.targets=[[0.2, inf]]", "--scenario", "targets"], "scenario.targets[0][1] must be finite"),
     (["--config", "/no/such.toml"], "not found"),
 ])
-def test_bad_input_gives_one_clear_message_and_exit_2(args, needle):
-    p = run_cli(*args, "--no-plots", "--quiet")
+def test_bad_input_gives_one_clear_message_and_exit_2(args, needle, capsys, monkeypatch):
+    # run.main in-process (an uncaught exception fails the test as a traceback would); one `python -m`
+    # start per case took ~6 s in all: test_bad_input_through_python_m_exits_2 checks the shell's side
+    from pushslider_cg import run
+
+    monkeypatch.chdir(REPO)
+    assert run.main([*args, "--no-plots", "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and "Traceback" not in err
+
+
+def test_bad_input_through_python_m_exits_2():
+    p = run_cli("--config", "/no/such.toml", "--no-plots", "--quiet")
     assert p.returncode == 2
-    assert needle in p.stderr and "Traceback" not in p.stderr
+    assert "not found" in p.stderr and "Traceback" not in p.stderr
 
 
 def test_help_explains_the_options():

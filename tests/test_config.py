@@ -75,16 +75,35 @@ def _scenario_args(name):
     return ["--scenario", "targets"] if name in TARGETS else []
 
 
+def _command_line_args(name, sets, tmp_path):
+    return [a for s in sets for a in ("--set", s)] + _scenario_args(name) + [
+        "--no-plots", "--quiet", "--out", str(tmp_path / "out")]
+
+
+# Every case runs run.main in-process: the checks are those on the process (exit code 2, one
+# "error: " line, nothing on stdout, no output folder), and an uncaught exception fails the test as a
+# traceback would; the subprocess below checks, for one case, that `python -m` hands main's 2 to the
+# shell. One interpreter start per case (31 of them) took ~25 s of the default run.
 @pytest.mark.parametrize("name,sets,toml,needle", CASES, ids=IDS)
-def test_bad_setting_on_the_command_line_exits_2_with_one_message(name, sets, toml, needle, tmp_path):
-    args = [a for s in sets for a in ("--set", s)] + _scenario_args(name)
-    p = subprocess.run([sys.executable, "-m", "pushslider_cg.run", *args, "--no-plots", "--quiet",
-                        "--out", str(tmp_path / "out")], capture_output=True, text=True, cwd=REPO)
-    assert p.returncode == 2, (p.returncode, p.stderr)
-    assert needle in p.stderr, p.stderr
-    assert "Traceback" not in p.stderr and p.stdout == ""
-    assert len(p.stderr.strip().splitlines()) == 1 and p.stderr.startswith("error: ")
+def test_bad_setting_on_the_command_line_exits_2_with_one_message(name, sets, toml, needle, tmp_path, capsys,
+                                                                   monkeypatch):
+    monkeypatch.chdir(REPO)
+    assert run.main(_command_line_args(name, sets, tmp_path)) == 2
+    p = capsys.readouterr()
+    assert needle in p.err, p.err
+    assert "Traceback" not in p.err and p.out == ""
+    assert len(p.err.strip().splitlines()) == 1 and p.err.startswith("error: ")
     assert not (tmp_path / "out").exists()  # nothing was run
+
+
+def test_bad_setting_through_python_m_exits_2_with_one_line_and_no_traceback(tmp_path):
+    name, sets, _, needle = CASES[0]
+    p = subprocess.run([sys.executable, "-m", "pushslider_cg.run", *_command_line_args(name, sets, tmp_path)],
+                       capture_output=True, text=True, cwd=REPO)
+    assert p.returncode == 2, (p.returncode, p.stderr)
+    assert needle in p.stderr and "Traceback" not in p.stderr and p.stdout == ""
+    assert len(p.stderr.strip().splitlines()) == 1 and p.stderr.startswith("error: ")
+    assert not (tmp_path / "out").exists()
 
 
 @pytest.mark.parametrize("name,sets,toml,needle", CASES, ids=IDS)

@@ -188,7 +188,9 @@ def test_closed_loop_default_poses_and_rotation_in_place(tmp_path, poses, limit)
 
 @pytest.mark.parametrize("sets,needle", [
     (['scenario.planner="fces"'], "scenario.planner"),
-    (['scenario.planner="faces"', "scenario.obstacles=[[0.1,0.1,0.02]]"], "obstacles"),
+    (['scenario.planner="faces"', "scenario.obstacles=[[0.3,0.3,0.02]]", 'model.shape="T"', 'plant.shape="T"'],
+     "obstacles"),
+    (['scenario.planner="faces"', 'plant.shape="T"'], "same shape"),
     (['scenario.planner="faces"', 'scenario.reference="paper"'], "reference"),
 ])
 def test_bad_face_planner_settings_give_one_line_and_exit_2(sets, needle):
@@ -197,3 +199,50 @@ def test_bad_face_planner_settings_give_one_line_and_exit_2(sets, needle):
     assert r.returncode == 2, (r.returncode, r.stderr)
     lines = [ln for ln in r.stderr.strip().splitlines() if ln.strip()]
     assert len(lines) == 1 and needle in lines[0], r.stderr
+
+
+def _poses_run(tmp_path, *sets, timeout=900):
+    import json
+
+    cmd = [sys.executable, "-m", "pushslider_cg.run", "--scenario", "poses", "--no-plots", "--quiet", "--out",
+           str(tmp_path / "r"), "--set", 'scenario.planner="faces"']
+    for s in sets:
+        cmd += ["--set", s]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    assert r.returncode == 0, r.stderr
+    return json.loads((tmp_path / "r" / "summary.json").read_text())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("poses,obstacles", [
+    ([[0.3, 0, 0]], [[0.15, -0.045, 0.045], [0.15, 0.045, 0.045]]),  # behind a wall of two
+    ([[0.25, 0, 90]], [[0.25, -0.085, 0.02], [0.25, 0.085, 0.02]]),  # between two, 1.44 widths apart
+])
+def test_face_routes_round_obstacles_where_the_dubins_planner_finds_none(tmp_path, poses, obstacles):
+    """The Dubins planner refuses these layouts before the run; the face planner's route keeps
+    the footprint and the pusher's moves clear, and the closed loop reaches the pose."""
+    d = subprocess.run([sys.executable, "-m", "pushslider_cg.run", "--scenario", "poses", "--no-plots", "--quiet",
+                        "--out", str(tmp_path / "d"), "--set", f"scenario.poses={poses}",
+                        "--set", f"scenario.obstacles={obstacles}"], capture_output=True, text=True, timeout=600)
+    assert d.returncode == 2 and "no collision-free route" in d.stderr, d.stderr
+    s = _poses_run(tmp_path, f"scenario.poses={poses}", f"scenario.obstacles={obstacles}")
+    assert s["success"], s["success_unmet"]
+    assert s["min_clearance_m"] > 0 and not s["collided"]
+
+
+@pytest.mark.slow
+def test_face_switch_on_mujoco(tmp_path):
+    """The sideways shift on MuJoCo, an engine nobody here wrote: one switch, the pose reached."""
+    pytest.importorskip("mujoco")
+    s = _poses_run(tmp_path, "scenario.poses=[[0,0.15,0]]", 'plant.engine="mujoco"')
+    assert s["success"], s["success_unmet"]
+    assert s["face_switches"] == 1 and s["completion_time_s"] <= 8.0
+
+
+@pytest.mark.slow
+def test_default_poses_on_the_exact_limit_surface(tmp_path):
+    """A plant the controller was not derived from: the pushes off the face's centre turn faster
+    than the ellipsoid says; the estimate of c adapts and the face plan is made again with it."""
+    s = _poses_run(tmp_path, 'plant.limit_surface="exact"')
+    assert s["success"], s["success_unmet"]
+    assert s["completion_time_s"] <= 40.0

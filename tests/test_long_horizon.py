@@ -37,9 +37,13 @@ def test_long_horizon_is_slow_not_unstable():
     from pushslider_cg.simulation.simulate import run_closed_loop
 
     settings = MPCSettings(N=200)
-    log = run_closed_loop(make_scenario("line"), FOMController(SliderParams(), settings), Plant(SliderParams()))
+    # 130 ticks (3.9 s), not the line's 200: the decay after tick 60 is already the exponential one
+    # (tau within 0.5 % of the one from 200 ticks), and it saves ~2 s of the default run
+    log = run_closed_loop(make_scenario("line", duration=3.9), FOMController(SliderParams(), settings),
+                          Plant(SliderParams()))
     y = log.array("x")[:, 1]
-    tau = (199 - 60) * settings.h / np.log(y[60] / y[199])
+    assert len(y) == 130
+    tau = (129 - 60) * settings.h / np.log(y[60] / y[129])
     expected = 1.0 / (0.05 * np.sqrt(settings.Q[1] / settings.Q[2]))
-    assert 0.0 < y[199] < y[150] < y[100] < y[60]  # monotone, stable, slow
+    assert 0.0 < y[129] < y[110] < y[85] < y[60]  # monotone, stable, slow
     assert tau == pytest.approx(expected, rel=0.15)

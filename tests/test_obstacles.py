@@ -150,10 +150,17 @@ def test_no_route_is_reported_in_one_line_before_the_run(tmp_path):
     ("targets", "[[0.3, 0.0]]", "scenario.obstacles[0] must be [x, y, r]"),
     ("track", "[[0.3, nan, 0.1]]", "scenario.obstacles[0][1] must be finite"),
 ])
-def test_bad_obstacles(scenario, obstacles, needle, tmp_path):
-    r = _cli(["--scenario", scenario, "--set", f"scenario.obstacles={obstacles}"], tmp_path)
-    lines = r.stderr.strip().splitlines()
-    assert r.returncode == 2 and len(lines) == 1 and needle in lines[0], r.stderr
+def test_bad_obstacles(scenario, obstacles, needle, tmp_path, capsys):
+    # run.main in-process: the same exit code and stderr as `python -m` (whose wiring to the shell
+    # test_config checks), without an interpreter start (~0.6 s) per case
+    from pushslider_cg import run
+
+    code = run.main(["--scenario", scenario, "--set", f"scenario.obstacles={obstacles}", "--out", str(tmp_path / "o"),
+                     "--quiet", "--no-plots"])
+    err = capsys.readouterr().err
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and needle in lines[0], err
+    assert "Traceback" not in err and not (tmp_path / "o").exists()
 
 
 def test_bad_margin():

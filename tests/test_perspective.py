@@ -112,7 +112,9 @@ def test_a_node_with_every_step_fixed_is_that_schedules_qp(n5):
 
 
 def test_search_on_it_equals_the_hull_search_with_fewer_relaxations():
-    N = 8
+    # N = 6 (729 schedules) is a real search and keeps the gap wide on each state (e.g. 23 nodes against
+    # 192); N = 8 took ~5 s of the default run for the same verdicts
+    N = 6
     s, fom, persp = _setup(N, (1,) * N)
     hull = bnb.BnBSolver(s, fom.data, (1,) * N, relaxation="hull")
     n_p = n_h = 0

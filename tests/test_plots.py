@@ -293,3 +293,175 @@ def test_plot_run_show_opens_each_figure_in_pyplot(monkeypatch, line_run):
     for name in NAMES:  # the very figures plot_run returns, each in its own window
         assert shown[0][name] is figs[name]
     plt.close("all")
+
+
+# ----------------------------------------------------------------------------
+# issue 21: figures that know faces (the real outline, the pusher on the active face, its
+# moves round the slider, the switches)
+# ----------------------------------------------------------------------------
+RECT_A, RECT_B, DISC_R = 0.12, 0.05, 0.005
+
+
+def rectangle_disc_centre(face: int, p_y: float) -> tuple[float, float]:
+    """Body-frame centre of a disc of radius DISC_R touching face ``face`` (from 0) of the
+    12 x 5 cm rectangle at p_y, written out by hand: faces counter-clockwise from x = -a/2;
+    p_y runs along the push direction turned by +90 deg (push +x: p_y along +y; push +y: along
+    -x; push -x: along -y; push -y: along +x)."""
+    a, b, r = RECT_A, RECT_B, DISC_R
+    return {0: (-a / 2 - r, p_y), 1: (-p_y, -b / 2 - r), 2: (a / 2 + r, -p_y), 3: (p_y, b / 2 + r)}[face]
+
+
+def world(pose, pt):
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return np.array([pose[0] + c * pt[0] - s * pt[1], pose[1] + s * pt[0] + c * pt[1]])
+
+
+def static_log(state, face: int, ticks: int = 3):
+    """A log of a slider at rest at ``state`` with the pusher on face ``face`` (from 0)."""
+    log = simulate.RunLog("targets")
+    for k in range(ticks):
+        log.ticks.append(simulate.Tick(t=0.03 * k, x=np.array(state, float), u=np.zeros(2), family="M1",
+                                       plant_mode="stick", tick_s=1e-3, costs={}, face=face))
+    log.final_state, log.final_t = np.array(state, float), 0.03 * ticks
+    return log
+
+
+@pytest.mark.parametrize("face", [0, 1, 2, 3])
+def test_pusher_disc_touches_the_active_face_of_a_12_by_5_rectangle(face):
+    import pushslider_cg as ps
+    from matplotlib.patches import Circle
+    from matplotlib.colors import to_hex
+
+    from pushslider_cg.report.palette import PUSHER_COLOR
+
+    state = (0.10, -0.05, 0.7, 0.013)
+    sc = scenarios.TargetsScenario(targets=((0.3, 0.0),))
+    figs = ps.plot_run(static_log(state, face), scenario=sc, slider=SliderParams(a=RECT_A, b=RECT_B))
+    ax = figs["path.png"].axes[0]
+    discs = [p for p in ax.patches if isinstance(p, Circle) and to_hex(p.get_facecolor()) == to_hex(PUSHER_COLOR)]
+    assert len(discs) == 1 and discs[0].get_radius() == pytest.approx(DISC_R)
+    assert np.allclose(discs[0].center, world(state, rectangle_disc_centre(face, state[3])), atol=1e-12)
+    # the outline is the 12 x 5 box (closed), and the bold line is the active face: the disc
+    # touches it, R from its line, between its ends
+    corners = {tuple(np.round(world(state, (sx * RECT_A / 2, sy * RECT_B / 2)), 12)) for sx in (-1, 1) for sy in (-1, 1)}
+    outline = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == 5]
+    assert len(outline) == 1
+    pts = np.c_[outline[0].get_xdata(), outline[0].get_ydata()]
+    assert np.allclose(pts[0], pts[-1]) and {tuple(np.round(p, 12)) for p in pts[:4]} == corners
+    bold = [ln for ln in ax.get_lines() if ln.get_linewidth() > 2.5 and len(ln.get_xdata()) == 2]
+    assert len(bold) == 1
+    (p, q), c = np.c_[bold[0].get_xdata(), bold[0].get_ydata()], np.asarray(discs[0].center)
+    u = (q - p) / np.linalg.norm(q - p)
+    assert abs((c - p)[0] * u[1] - (c - p)[1] * u[0]) == pytest.approx(DISC_R)
+    assert 0 < (c - p) @ u < np.linalg.norm(q - p)
+
+
+def _face_run():
+    from face_run import face_run
+
+    return face_run()
+
+
+def test_a_face_run_draws_the_pusher_path_and_marks_the_switch():
+    from matplotlib.colors import to_hex
+
+    from pushslider_cg.report.palette import PUSHER_COLOR
+    from pushslider_cg.report.plots import figures
+
+    log, summary, sc, slider = _face_run()
+    assert [(f, g) for _, f, g in sc.route.switches] == [(0, 1)]  # face 1 -> face 2 (from 0: 0 -> 1)
+    t_switch = sc.route.switches[0][0]
+    k = next(i for i, tick in enumerate(log.ticks) if tick.t >= t_switch - 1e-9)
+    before, after = log.ticks[k - 1].x, log.ticks[k].x
+    assert (log.ticks[k - 1].face, log.ticks[k].face) == (0, 1)
+    figs = figures(log, summary, sc, slider)
+    ax = figs["path.png"].axes[0]
+    red = to_hex(PUSHER_COLOR)
+    diamonds = [ln for ln in ax.get_lines() if ln.get_marker() == "D" and len(ln.get_xdata()) == 1]
+    assert len(diamonds) == 1 and to_hex(diamonds[0].get_markeredgecolor()) == red
+    a, b = slider.a, slider.b
+    landing = world(after, (-after[3], -b / 2 - DISC_R))  # touching y = -b/2 at p_y, by hand
+    assert np.allclose([diamonds[0].get_xdata()[0], diamonds[0].get_ydata()[0]], landing, atol=1e-12)
+    assert "face 2" in [t.get_text() for t in ax.texts]
+    dashed = [ln for ln in ax.get_lines() if ln.get_linestyle() == "--" and to_hex(ln.get_color()) == red]
+    assert len(dashed) == 1
+    path = np.c_[dashed[0].get_xdata(), dashed[0].get_ydata()]
+    assert np.allclose(path[0], world(before, (-a / 2 - DISC_R, before[3])), atol=1e-9)  # from face 1 ...
+    assert np.allclose(path[-1], landing, atol=1e-9)  # ... to face 2
+    c, s = math.cos(after[2]), math.sin(after[2])
+    body = (path - after[:2]) @ np.array([[c, -s], [s, c]])
+    assert np.all(np.maximum(np.abs(body[:, 0]) - a / 2, np.abs(body[:, 1]) - b / 2) >= DISC_R - 1e-9)  # round it
+    # errors.png: the face over time (numbered from 1) and the switch marked in every panel
+    err = figs["errors.png"]
+    face_ax = next(x for x in err.axes if x.get_ylabel().startswith("face"))
+    step = next(ln for ln in face_ax.get_lines() if len(ln.get_xdata()) > 2)
+    t, f = np.asarray(step.get_xdata()), np.asarray(step.get_ydata())
+    assert set(f) == {1, 2} and np.all(f[t < t_switch - 1e-9] == 1) and np.all(f[t >= t_switch - 1e-9] == 2)
+    for panel in err.axes:
+        marks = [ln for ln in panel.get_lines() if ln.get_linestyle() == "-." and to_hex(ln.get_color()) == red
+                 and len(ln.get_xdata()) == 2 and np.allclose(ln.get_xdata(), t_switch)]
+        assert len(marks) == 1, panel.get_ylabel()
+    assert any(x.get_text() == f"→ face 2 ({t_switch:.2f} s)" for x in face_ax.texts)
+    # p_y is broken at the switch (no line joins two faces' coordinates)
+    contact = next(x for x in err.axes if x.get_ylabel().startswith("contact p_y"))
+    py = np.asarray(contact.get_lines()[0].get_xdata())
+    assert np.isnan(py).sum() == 1
+
+
+def test_a_run_without_faces_has_no_switches_nor_face_panel(targets_run):
+    from pushslider_cg.report.plots import figures
+
+    log, summary, sc = targets_run
+    figs = figures(log, summary, sc, SliderParams())
+    ax = figs["path.png"].axes[0]
+    assert not [ln for ln in ax.get_lines() if ln.get_marker() == "D"]
+    assert not [x for x in figs["errors.png"].axes if x.get_ylabel().startswith("face")]
+
+
+def test_the_face_column_round_trips_through_a_run_folder(tmp_path):
+    import csv
+    import json
+
+    import pushslider_cg as ps
+    from face_run import POSE
+    from pushslider_cg.report.plots import figures
+    from pushslider_cg.report.run_files import record_of
+    from pushslider_cg.run import write_trajectory
+
+    log, summary, sc, slider = _face_run()
+    folder = tmp_path / "faces"
+    folder.mkdir()
+    write_trajectory(folder / "trajectory.csv", log)
+    config = {"run": {"scenario": "poses"}, "scenario": {"planner": "faces", "poses": [POSE]}}
+    (folder / "summary.json").write_text(json.dumps({**summary, "config": config}))
+    rows = list(csv.DictReader((folder / "trajectory.csv").open()))
+    assert [int(r["face"]) for r in rows] == [k.face + 1 for k in log.ticks]  # numbered from 1
+    assert {r["face"] for r in rows} == {"1", "2"}
+    assert [k.face for k in record_of(folder).log.ticks] == [k.face for k in log.ticks]
+    # the figures from the folder: the plan made again, its move drawn and the switch marked
+    rec = record_of(folder)
+    path_ax = figures(rec.log, rec.summary, rec.scenario, rec.slider)["path.png"].axes[0]
+    assert len([ln for ln in path_ax.get_lines() if ln.get_marker() == "D"]) == 1
+    assert len([ln for ln in path_ax.get_lines() if ln.get_linestyle() == "--"]) == 1
+    assert sorted(q.name for q in ps.plot_run(folder, out_dir=tmp_path / "figs")) == sorted(NAMES)
+    # a folder written before the column existed: face 1 throughout
+    old = tmp_path / "old"
+    old.mkdir()
+    (old / "summary.json").write_text((folder / "summary.json").read_text())
+    with (old / "trajectory.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, [c for c in rows[0] if c != "face"], extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    assert {k.face for k in record_of(old).log.ticks} == {0}
+    # a face the slider does not have: one line naming it
+    bad = tmp_path / "bad"
+    bad.mkdir()
+    (bad / "summary.json").write_text((folder / "summary.json").read_text())
+    rows[-1]["face"] = "9"
+    with (bad / "trajectory.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    with pytest.raises(ValueError, match=r"face 9 in row \d+, but the slider has 4 faces") as e:
+        record_of(bad)
+    assert "\n" not in str(e.value)

@@ -109,13 +109,17 @@ def test_goal_summary_is_written_with_units():
     (["--scenario", "targets", "--set", "scenario.reference=straight"], "scenario.reference must be one of"),
     (["--scenario", "targets", "--set", "scenario.turn_fraction=1.2"], "scenario.turn_fraction must lie in (0, 1)"),
 ])
-def test_bad_goals_on_the_command_line(args, needle, tmp_path):
-    p = subprocess.run([sys.executable, "-m", "pushslider_cg.run", *args, "--out", str(tmp_path / "o"), "--quiet"],
-                       capture_output=True, text=True, timeout=120)
-    assert p.returncode == 2, p.stderr
-    lines = p.stderr.strip().splitlines()
-    assert len(lines) == 1 and needle in lines[0], p.stderr
-    assert "Traceback" not in p.stderr
+def test_bad_goals_on_the_command_line(args, needle, tmp_path, capsys):
+    # run.main in-process: the exit code and stderr of `python -m` (whose wiring to the shell test_config
+    # checks) without an interpreter start (~0.6 s) per case; an uncaught exception fails the test
+    from pushslider_cg import run
+
+    code = run.main([*args, "--out", str(tmp_path / "o"), "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], err
+    assert "Traceback" not in err and not (tmp_path / "o").exists()
 
 
 def test_arrive_example_runs_and_arrives(tmp_path):

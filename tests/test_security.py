@@ -169,7 +169,10 @@ def test_a_c_controller_library_changed_after_the_build_is_rebuilt_and_never_loa
     from pushslider_cg.embedded import ccontroller, controller_codegen
 
     out = tmp_path / "controller"
-    controller_codegen.ensure(out_dir=out)
+    # a copy of the cache's build (shared with the other tests): one compile here, the rebuild this test
+    # is about, instead of two (~3.5 s of the default run); the stamp holds no path, so the copy is current
+    shutil.copytree(controller_codegen.ensure(), out, ignore=shutil.ignore_patterns(".pscg_fom_*", "*.lock"))
+    assert controller_codegen.ensure(out_dir=out) == out
     lib = out / controller_codegen.LIBRARY
     built = sha256(lib)
     assert controller_codegen.library_sha256(out) == built
@@ -189,8 +192,10 @@ def test_a_c_controller_library_changed_after_the_build_is_rebuilt_and_never_loa
         ccontroller.CFOMController(build_dir=out)
 
 
+# umask 000 is the default run's case: it would leave every folder 0777 and the library world-writable,
+# so it catches whatever 022 would; 022 (the usual one, two more builds of ~4 s) runs with -m slow
 @needs_gcc
-@pytest.mark.parametrize("umask", [0o022, 0o000])
+@pytest.mark.parametrize("umask", [pytest.param(0o022, marks=pytest.mark.slow), 0o000])
 def test_a_fresh_cache_is_created_0700_whatever_the_umask(tmp_path, monkeypatch, umask):
     from pushslider_cg.embedded import controller_codegen
 

@@ -14,6 +14,13 @@ by the first failing test, or "survived".
     python tools/mutants.py --only qp_ --list # select by id prefix / show the list
     python tools/mutants.py --out mutants.md  # also write the table (markdown)
 
+    python tools/mutants.py --no-baseline --seed-build ~/.cache/pushslider_cg --first-only --only obst_ act_
+                                              # the issue-23 paths: 23 mutants, ~2.5 min
+
+Every module of pushslider_cg has at least one mutant (the ``# ---- one per module`` block); the
+``__init__`` files that only import are the exception.  NEEDS lists the mutants of modules that need
+an optional package (reported "not run" without it, and not scored).
+
 Not part of CI: a run takes ~12 min on 2 busy cores (2026-12-15: the baseline suite 5.5 min,
 then 33 mutants, each caught by its mapped files in 1-30 s; a survivor costs a whole suite
 run).  The baseline (unmutated) suite runs first; tests failing there are deselected for
@@ -86,10 +93,12 @@ MUTANTS = [
     M("qp_pys_shift", "pushslider_cg/mpc/qp.py",
       'self.block("pys")[:] = Xs[3, 1:]', 'self.block("pys")[:] = Xs[3, :-1]',
       "contact bounds use the p_y nominal of the previous step", ["tests/test_curved_qp.py", "tests/test_fom.py"]),
-    M("targets_perturb_deg", "pushslider_cg/simulation/scenarios.py",
-      "        d[2] = math.radians(d[2])\n        return d\n\n    # ---- goals",
-      "        return d\n\n    # ---- goals",
-      "targets perturbation applied without converting theta from degrees", ["tests/test_targets_loop.py"]),
+    # (targets_perturb_deg and line_perturb_no_deg of issue 15 are now one: every scenario's
+    # perturbation and x0 go through scenarios._deg_to_rad_state)
+    M("scenario_perturb_deg", "pushslider_cg/simulation/scenarios.py",
+      "    x = np.array(v, float)\n    x[2] = math.radians(x[2])\n    return x",
+      "    x = np.array(v, float)\n    return x",
+      "perturbation and x0 theta not converted from degrees", ["tests/test_scenarios.py", "tests/test_targets_loop.py"]),
     M("targets_heading_raw", "pushslider_cg/simulation/scenarios.py",
       "        th = math.atan2(ty - x[1], tx - x[0])\n        return th + 2 * math.pi * round((x[2] - th) / (2 * math.pi))",
       "        th = math.atan2(ty - x[1], tx - x[0])\n        return th",
@@ -156,10 +165,6 @@ MUTANTS = [
     M("line_nominal_ahead", "pushslider_cg/simulation/scenarios.py",
       "self.velocity, N, h, t0=t)", "self.velocity, N, h, t0=t + h)",
       "line nominal one step ahead of the clock", ["tests/test_scenarios.py"]),
-    M("line_perturb_no_deg", "pushslider_cg/simulation/scenarios.py",
-      "        d[2] = math.radians(d[2])\n        return d\n\n    def before_tick",
-      "        return d\n\n    def before_tick",
-      "line perturbation without converting theta from degrees", ["tests/test_scenarios.py"]),
     M("sim_success_threshold", "pushslider_cg/simulation/simulate.py",
       "if not abs(err[1]) < FINAL_Y_M:", "if not abs(err[1]) < 10 * FINAL_Y_M:",
       "line success with a 1 cm instead of 1 mm final y error", ["tests/test_sweep.py", "tests/test_scenarios.py"]),
@@ -201,7 +206,318 @@ MUTANTS = [
     M("c_fallback_step", "pushslider_cg/embedded/csrc/pscg_fom.c",
       "  c->fallbacks++;\n  c->plan_step++;\n", "  c->fallbacks++;\n",
       "C: fallback replays the plan's first input", ["tests/test_ccontroller.py"]),
+    # ---- obstacle geometry, footprints that are not square (issue 23) -----------------
+    M("obst_ab_swapped", "pushslider_cg/planning/obstacles.py",
+      "np.abs(c * dx + s * dy) - a / 2, np.abs(-s * dx + c * dy) - b / 2",
+      "np.abs(c * dx + s * dy) - b / 2, np.abs(-s * dx + c * dy) - a / 2",
+      "clearance with a and b swapped", ["tests/test_obstacle_footprints.py"]),
+    M("obst_no_rotation", "pushslider_cg/planning/obstacles.py",
+      "    c, s = np.cos(X[2]), np.sin(X[2])\n    for i, (ox",
+      "    c, s = np.ones_like(X[2]), np.zeros_like(X[2])\n    for i, (ox",
+      "clearance of the footprint at theta = 0 whatever the heading", ["tests/test_obstacle_footprints.py"]),
+    M("obst_rotation_transposed", "pushslider_cg/planning/obstacles.py",
+      "np.abs(c * dx + s * dy) - a / 2, np.abs(-s * dx + c * dy) - b / 2",
+      "np.abs(c * dx - s * dy) - a / 2, np.abs(s * dx + c * dy) - b / 2",
+      "obstacle centre rotated into the body frame by +theta instead of -theta", ["tests/test_obstacle_footprints.py"]),
+    M("obst_half_diagonal_circle", "pushslider_cg/planning/obstacles.py",
+      "        out[i] = outside + inside - r", "        out[i] = np.hypot(dx, dy) - 0.5 * math.hypot(a, b) - r",
+      "footprint taken as its circumscribed circle (half-diagonal radius)", ["tests/test_obstacle_footprints.py"]),
+    M("obst_inside_sign", "pushslider_cg/planning/obstacles.py",
+      "inside = np.minimum(np.maximum(bx, by), 0.0)", "inside = -np.minimum(np.maximum(bx, by), 0.0)",
+      "depth inside the footprint counted as clearance (an overlap looks clear)", ["tests/test_obstacle_footprints.py"]),
+    M("obst_inside_far_side", "pushslider_cg/planning/obstacles.py",
+      "inside = np.minimum(np.maximum(bx, by), 0.0)", "inside = np.minimum(np.minimum(bx, by), 0.0)",
+      "overlap depth to the farther side, not the nearest", ["tests/test_obstacle_footprints.py"]),
+    M("obst_touch_is_collision", "pushslider_cg/planning/obstacles.py",
+      "    return np.asarray(c) >= margin", "    return np.asarray(c) > margin",
+      "touching (clearance = margin) counted as a violation", ["tests/test_obstacle_footprints.py"]),
+    M("obst_cover_ab_swapped", "pushslider_cg/planning/obstacles.py",
+      "    cx = np.array([-a / 4, a / 4, -a / 4, a / 4])\n    cy = np.array([-b / 4, -b / 4, b / 4, b / 4])",
+      "    cx = np.array([-b / 4, b / 4, -b / 4, b / 4])\n    cy = np.array([-a / 4, -a / 4, a / 4, a / 4])",
+      "cover circles of a b x a footprint", ["tests/test_obstacle_footprints.py"]),
+    M("obst_summary_ab_swapped", "pushslider_cg/planning/obstacles.py",
+      "    a, b = sc._slider.a, sc._slider.b", "    b, a = sc._slider.a, sc._slider.b",
+      "run summary's clearance with a and b swapped", ["tests/test_obstacle_footprints.py"]),
+    M("obst_point_goal_no_footprint", "pushslider_cg/planning/obstacles.py",
+      "- r - min(a, b) / 2 for ox, oy, r in obstacles)", "- r for ox, oy, r in obstacles)",
+      "a point goal checked without the footprint's inner circle", ["tests/test_obstacle_footprints.py"]),
+    # ---- from the solver's answer to the plant (issue 23) ------------------------------
+    # (not listed: dropping the bounds test of FOMController._fallback's "previous plan" is
+    # equivalent, since every stored plan was clipped to the same bounds; likewise in C)
+    M("act_no_clip", "pushslider_cg/mpc/fom.py",
+      "        u_plan = np.clip(Us + u_bar, self.settings.u_lower[:, None], self.settings.u_upper[:, None])\n"
+      "        self._last_plan",
+      "        u_plan = Us + u_bar\n        self._last_plan",
+      "the solved plan reaches the actuator unclipped", ["tests/test_actuation_path.py"]),
+    M("act_clip_v_n_at_zero", "pushslider_cg/mpc/fom.py",
+      "        u_plan = np.clip(Us + u_bar, self.settings.u_lower[:, None], self.settings.u_upper[:, None])\n"
+      "        self._last_plan",
+      "        u_plan = np.clip(Us + u_bar, [[0.0], [-self.settings.v_t_max]], self.settings.u_upper[:, None])\n"
+      "        self._last_plan",
+      "the plan clipped at v_n >= 0, not v_n_min", ["tests/test_actuation_path.py"]),
+    M("act_nonfinite_point_used", "pushslider_cg/mpc/fom.py",
+      "if r.ok and not (r.z is not None and np.all(np.isfinite(r.z)) and np.isfinite(r.cost)):",
+      "if r.ok and not (r.z is not None and np.isfinite(r.cost)):",
+      "a solved answer with a non-finite point is used", ["tests/test_actuation_path.py"]),
+    M("act_nonfinite_cost_used", "pushslider_cg/mpc/fom.py",
+      "if r.ok and not (r.z is not None and np.all(np.isfinite(r.z)) and np.isfinite(r.cost)):",
+      "if r.ok and not (r.z is not None and np.all(np.isfinite(r.z))):",
+      "a solved answer with a non-finite cost competes (and -inf wins)", ["tests/test_actuation_path.py"]),
+    M("act_point_shape_unchecked", "pushslider_cg/mpc/fom.py",
+      "        if r.ok and np.shape(r.z) != (t.nz,):", "        if False:",
+      "a point of the wrong length reaches unpack (an exception out of control)", ["tests/test_actuation_path.py"]),
+    M("act_backend_exception_escapes", "pushslider_cg/mpc/fom.py",
+      "        except Exception as e:  # noqa: BLE001 - any backend fault becomes a failed family",
+      "        except NotImplementedError as e:",
+      "a backend's exception escapes control()", ["tests/test_actuation_path.py"]),
+    M("act_fallback_zero_push", "pushslider_cg/mpc/fom.py",
+      'u=np.array([s.v_n_min, 0.0]), family=None, fallback="v_n_min straight"',
+      'u=np.array([0.0, 0.0]), family=None, fallback="v_n_min straight"',
+      "the last-resort fallback commands v_n = 0, below v_n_min", ["tests/test_actuation_path.py"]),
+    M("act_loop_no_input_check", "pushslider_cg/simulation/simulate.py",
+      "        if u_cmd.shape != (2,) or not np.all(np.isfinite(u_cmd)):",
+      "        if False:",
+      "the run loop passes a non-finite input to the plant", ["tests/test_actuation_path.py"]),
+    M("act_loop_no_shape_check", "pushslider_cg/simulation/simulate.py",
+      "        if u_cmd.shape != (2,) or not np.all(np.isfinite(u_cmd)):",
+      "        if not np.all(np.isfinite(u_cmd)):",
+      "the run loop passes an input of the wrong shape to the plant", ["tests/test_actuation_path.py"]),
+    M("act_miqp_bnb_no_clip", "pushslider_cg/miqp/controller.py",
+      "        x_bar, u_bar = unpack(res.z, N)\n"
+      "        u_plan = np.clip(Us + u_bar, self.settings.u_lower[:, None], self.settings.u_upper[:, None])",
+      "        x_bar, u_bar = unpack(res.z, N)\n        u_plan = Us + u_bar",
+      "the MIQP's branch-and-bound plan reaches the actuator unclipped", ["tests/test_actuation_path.py"]),
+    M("act_c_no_clip", "pushslider_cg/embedded/csrc/pscg_fom.c",
+      "c->plan[NU * n + k] = v < lo[k] ? lo[k] : (v > hi[k] ? hi[k] : v);", "c->plan[NU * n + k] = v;",
+      "C: the solved plan reaches the actuator unclipped", ["tests/test_actuation_path.py"]),
+    # ---- one per module (issue 23): the module, its plausible bug, the tests that should kill it
+    M('angles_minus_pi', 'pushslider_cg/dynamics/angles.py',
+      '    w = np.where(w == -math.pi, math.pi, w)\n',
+      '',
+      'wrap returns -pi, not pi (the half-open end)', ["tests/test_angle_wrap.py"]),
+    M('ranges_open_low', 'pushslider_cg/dynamics/ranges.py',
+      'above = x > self.lo if self.lo_open else x >= self.lo',
+      'above = x >= self.lo',
+      'an open lower end accepts its bound', ["tests/test_setting_ranges.py"]),
+    M('trusted_group_writable', 'pushslider_cg/dynamics/trusted_build.py',
+      '    if st.st_mode & (stat.S_IWGRP | stat.S_IWOTH):',
+      '    if st.st_mode & stat.S_IWOTH:',
+      'a group-writable library is trusted', ["tests/test_security.py"]),
+    M('params_mean_radius_unit', 'pushslider_cg/dynamics/params.py',
+      '    return quadrant / (A * B)',
+      '    return quadrant / (a * b)',
+      'mean radius over the full sides, not the half sides (c 4x small)', ["tests/test_module_mutants.py"]),
+    M('geometry_area_twice', 'pushslider_cg/dynamics/geometry.py',
+      '    return 0.5 * float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))',
+      '    return float(np.dot(x, np.roll(y, -1)) - np.dot(np.roll(x, -1), y))',
+      'polygon area without the 1/2', ["tests/test_geometry.py"]),
+    M('native_stamp_unchecked', 'pushslider_cg/dynamics/native.py',
+      '    return words[:2] == _expected_stamp(gen_dir).split() and len(words) == 3 and \\\n        words[2] == trusted_build.file_sha256(lib)',
+      '    return words[:2] == _expected_stamp(gen_dir).split() and len(words) == 3',
+      'a library whose bytes changed since its build is loaded', ["tests/test_security.py"]),
+    M('codegen_no_rewrite', 'pushslider_cg/dynamics/codegen.py',
+      '        if not path.exists() or path.read_text() != f.text:',
+      '        if not path.exists():',
+      'a stale generated file is not rewritten', ["tests/test_module_mutants.py"]),
+    M('cctl_fallback_names_swapped', 'pushslider_cg/embedded/ccontroller.py',
+      'FALLBACKS = {0: None, 1: "previous plan", 2: "v_n_min straight"}',
+      'FALLBACKS = {0: None, 1: "v_n_min straight", 2: "previous plan"}',
+      'C fallback codes named the wrong way round', ["tests/test_ccontroller.py"]),
+    M('miqp_auto_blocks', 'pushslider_cg/miqp/settings.py',
+      '            return (1,) * N if N <= 3 else (1, 1, N - 2)',
+      '            return (1,) * N if N <= 3 else (1, N - 1)',
+      'auto blocks [1, N-1] instead of [1, 1, N-2]', ["tests/test_bnb.py"]),
+    M('bnb_prune_strict', 'pushslider_cg/miqp/bnb.py',
+      '            if lb >= threshold():\n                continue\n            sets',
+      '            if lb > threshold() + 1.0:\n                continue\n            sets',
+      'nodes pruned only when their bound exceeds the incumbent by 1 (no pruning)', ["tests/test_bnb.py"]),
+    M('node_qp_step0_box', 'pushslider_cg/miqp/node_qp.py',
+      '    M[0] = np.eye(NX)  # step 0 starts from the measured state (x_bar_0 enters the offset)\n',
+      '',
+      'reach box of step 0 through the linearisation of step 0', ["tests/test_bnb.py"]),
+    M('perspective_box_min', 'pushslider_cg/miqp/perspective.py',
+      'np.clip(-c / np.where(Pd > 0, Pd, 1.0), lo, hi), np.where(c > 0, lo, hi))',
+      'np.clip(-c / np.where(Pd > 0, Pd, 1.0), lo, hi), np.where(c > 0, hi, lo))',
+      'certified bound: linear term minimised at the wrong end of the box', ["tests/test_perspective.py"]),
+    M('adapt_separation_used', 'pushslider_cg/mpc/adaptation.py',
+      'or x_now.shape != (NX,) or u_prev[0] <= 0.0:',
+      'or x_now.shape != (NX,) or u_prev[0] < 0.0:',
+      'a tick at v_n = 0 (no push) used to estimate c', ["tests/test_adaptation.py"]),
+    M('solvers_unknown_is_osqp', 'pushslider_cg/mpc/solvers/base.py',
+      '    if name == "osqp":\n        from .osqp_backend',
+      '    if name != "clarabel":\n        from .osqp_backend',
+      'an unknown solver name silently gives OSQP', ["tests/test_actuation_path.py"]),
+    M('osqp_any_status_ok', 'pushslider_cg/mpc/solvers/osqp_backend.py',
+      '        ok = info.status_val == _SOLVED',
+      '        ok = True',
+      'an OSQP answer at max_iter used as solved', ["tests/test_actuation_path.py"]),
+    M('clarabel_any_status_ok', 'pushslider_cg/mpc/solvers/clarabel_backend.py',
+      '        ok = sol.status == clarabel.SolverStatus.Solved',
+      '        ok = True',
+      'a Clarabel answer at max_iter used as solved', ["tests/test_actuation_path.py"]),
+    M('scaled_unscale_inverse', 'pushslider_cg/mpc/solvers/scaled.py',
+      '        z = None if r.z is None else r.z * self._col',
+      '        z = None if r.z is None else r.z / self._col',
+      'scaled solution divided by the column units', ["tests/test_scaling.py"]),
+    M('faces_segment_unclipped', 'pushslider_cg/planning/faces.py',
+      'f = np.clip(np.einsum("ij,ij->i", p - a, d) / np.einsum("ij,ij->i", d, d), 0.0, 1.0)',
+      'f = np.einsum("ij,ij->i", p - a, d) / np.einsum("ij,ij->i", d, d)',
+      'point-segment distance to the whole line', ["tests/test_faces.py"]),
+    M('references_repeated_t', 'pushslider_cg/planning/references.py',
+      '        bad = np.nonzero(np.diff(t) <= 0)[0]',
+      '        bad = np.nonzero(np.diff(t) < 0)[0]',
+      'a waypoint file with a repeated time accepted', ["tests/test_track.py"]),
+    M('tracking_projection_unclipped', 'pushslider_cg/planning/tracking.py',
+      '            f = float(np.clip((x[:2] - S[:2, a]) @ seg / L2, 0.0, 1.0))',
+      '            f = float((x[:2] - S[:2, a]) @ seg / L2)',
+      "path projection beyond the segment's ends", ["tests/test_planner.py"]),
+    M('palette_off_by_one', 'pushslider_cg/report/palette.py',
+      '    k = (steps or 1) - 1 + 2 * (len(parts) - 2)',
+      '    k = (steps or 1) + 2 * (len(parts) - 2)',
+      'family colour index off by one', ["tests/test_plots.py"]),
+    M('progress_unclamped', 'pushslider_cg/report/progress.py',
+      '        frac = min(max(done / max(total, 1), 0.0), 1.0)',
+      '        frac = done / max(total, 1)',
+      'progress bar beyond 100 %', ["tests/test_cli.py"]),
+    M('outputs_suffix_off_by_one', 'pushslider_cg/report/outputs.py',
+      'default.with_name(f"{default.name}-{i}")',
+      'default.with_name(f"{default.name}-{i - 1}")',
+      "second run's folder numbered -1, not -2", ["tests/test_run_outputs.py"]),
+    M('run_files_face_from_1', 'pushslider_cg/report/run_files.py',
+      '        return int(v) - 1\n',
+      '        return int(v)\n',
+      'faces read back from ticks.csv not renumbered from 0', ["tests/test_run_outputs.py"]),
+    M('scene_heading_unwrapped', 'pushslider_cg/report/scene.py',
+      '        return np.degrees(wrap(self.x[:, 2])) if len(self.x) else np.zeros(0)',
+      '        return np.degrees(self.x[:, 2]) if len(self.x) else np.zeros(0)',
+      'drawn heading not wrapped', ["tests/test_plots.py"]),
+    M('sweep_plots_err_upper', 'pushslider_cg/report/sweep_plots.py',
+      'lo.append(max(0.0, 100 * (b["success_rate"] - b["ci95"][0])))',
+      'lo.append(100 * (b["success_rate"] - b["ci95"][1]))',
+      'lower error bar from the upper end (negative yerr)', ["tests/test_run_outputs.py"]),
+    M('track_plots_metres', 'pushslider_cg/report/track_plots.py',
+      '    ax_d.plot(t, 1e3 * np.hypot(x[:, 0] - ref_xy[0]',
+      '    ax_d.plot(t, np.hypot(x[:, 0] - ref_xy[0]',
+      'distance to the reference drawn in m on a mm axis', ["tests/test_track.py"]),
+    M('animation_no_last_frame', 'pushslider_cg/report/animation.py',
+      '    times = np.arange(int(math.floor(t_end * fps + 1e-9)) + 1) / fps',
+      '    times = np.arange(int(math.floor(t_end * fps + 1e-9))) / fps',
+      'frames one short', ["tests/test_animation.py"]),
+    M('plots_success_band_m', 'pushslider_cg/report/plots.py',
+      'SUCCESS_Y_MM, SUCCESS_THETA_DEG = FINAL_Y_M * 1e3, FINAL_THETA_DEG',
+      'SUCCESS_Y_MM, SUCCESS_THETA_DEG = FINAL_Y_M, FINAL_THETA_DEG',
+      'success band in m on a mm axis', ["tests/test_plots.py"]),
+    M('disturbance_push_deg', 'pushslider_cg/simulation/disturbances.py',
+      '    a = np.array(v, float)\n    a[2] = math.radians(a[2])\n    return a',
+      '    a = np.array(v, float)\n    return a',
+      'push / noise theta not converted from degrees', ["tests/test_robustness.py"]),
+    M('face_switch_move_unclipped', 'pushslider_cg/simulation/face_switching.py',
+      'np.array([0.0, float(np.clip(rest / self.h, -v, v))])',
+      'np.array([0.0, float(rest / self.h)])',
+      'pusher relocation along a face faster than v_t_max', ["tests/test_faces.py"]),
+    M('ident_gap_rule', 'pushslider_cg/simulation/identification.py',
+      '        ok &= dt < 1.5 * np.median(dt[dt > 0])',
+      '        ok &= dt < 15 * np.median(dt[dt > 0])',
+      'time gaps of up to 15 periods kept', ["tests/test_identify.py"]),
+    M('limit_surface_mu_p', 'pushslider_cg/simulation/limit_surface.py',
+      '        self._W = params.mu_g * pr',
+      '        self._W = params.mu_p * pr',
+      "support friction from the pusher's mu_p", ["tests/test_limit_surface.py"]),
+    M('mujoco_solimp_order', 'pushslider_cg/simulation/mujoco_plant.py',
+      'not (0 < si[0] <= si[1] < 1)',
+      'not (0 < si[0] < 1)',
+      'solimp d0 > dwidth accepted', ["tests/test_mujoco_plant.py"]),
+    M('plants_choice_unchecked', 'pushslider_cg/simulation/plants.py',
+      '            if not (isinstance(value, str) and value in choices):',
+      '            if not isinstance(value, str):',
+      'unknown plant engine / limit surface / support accepted', ["tests/test_plants.py"]),
+    M('track_speed_margin', 'pushslider_cg/simulation/track.py',
+      '        if not mpc.v_n_min <= self.speed <= 0.9 * mpc.v_n_max:',
+      '        if not mpc.v_n_min <= self.speed <= mpc.v_n_max:',
+      'track speed up to v_n_max (no margin to correct)', ["tests/test_track.py"]),
+    M('aggregate_wilson_centre', 'pushslider_cg/sweeps/aggregate.py',
+      '    c = (p + z * z / (2 * n)) / d\n',
+      '    c = p\n',
+      'Wilson interval centred on p', ["tests/test_sweep.py"]),
+    M('design_turn_deg', 'pushslider_cg/sweeps/design.py',
+      '        head += math.radians(turn)',
+      '        head += turn',
+      "random targets' turns in degrees used as radians", ["tests/test_sweep.py"]),
+    M('engines_extra_attempt', 'pushslider_cg/sweeps/engines.py',
+      '                    if attempts[n] >= self.max_attempts:',
+      '                    if attempts[n] > self.max_attempts:',
+      'a failing run retried once more than max_attempts', ["tests/test_sweep_engines.py"]),
+    M('rows_resume_cut', 'pushslider_cg/sweeps/rows.py',
+      '                pos = start + i + 1\n',
+      '                pos = start + i\n',
+      'resume keeps the newline of the last whole row (a blank row)', ["tests/test_sweep.py"]),
+    M('bench_warmup_kept', 'pushslider_cg/bench.py',
+      '            keep = rep > 0 or i >= warmup',
+      '            keep = True',
+      'warm-up ticks counted in the benchmark', ["tests/test_bench.py"]),
+    M('bench_c_units', 'pushslider_cg/bench_c.py',
+      '    ms = np.asarray(t).ravel() * 1e3',
+      '    ms = np.asarray(t).ravel() * 1e6',
+      'C tick times in us labelled ms', ["tests/test_ccontroller.py"]),
+    M('bench_planner_units', 'pushslider_cg/bench_planner.py',
+      '    a = np.asarray(v) * 1e3',
+      '    a = np.asarray(v) * 1e6',
+      'planning times in us labelled ms', ["tests/test_real_inputs.py"]),
+    M('build_path_swapped', 'pushslider_cg/build.py',
+      '        if args.path == "generated":',
+      '        if args.path == "model":',
+      "build --path generated prints the model's path", ["tests/test_build_key.py"]),
+    M('compare_worst_min', 'pushslider_cg/compare.py',
+      '"worst": float(v.max()), "mean"',
+      '"worst": float(v.min()), "mean"',
+      "compare's worst gap is the smallest", ["tests/test_miqp.py"]),
+    M('config_track_not_planned', 'pushslider_cg/config.py',
+      '        planned = self.scenario_name == "track" or (',
+      '        planned = self.scenario_name == "line" or (',
+      "the track's planned reference not checked before the run", ["tests/test_config.py"]),
+    M('identify_noise_deg', 'pushslider_cg/identify.py',
+      '        noise = [n[0], n[1], math.radians(n[2]), n[3]]',
+      '        noise = [n[0], n[1], n[2], n[3]]',
+      'identification noise theta not converted from degrees', ["tests/test_identify.py"]),
+    M('run_realtime_warning_unit', 'pushslider_cg/run.py',
+      '    if med is None or h is None or med <= h * 1e3:',
+      '    if med is None or h is None or med <= h:',
+      'real-time warning compares ms with s', ["tests/test_run_outputs.py"]),
+    M('sweep_mismatch_one', 'pushslider_cg/sweep.py',
+      '        if not (math.isfinite(v) and 0 <= v < 1):',
+      '        if not (math.isfinite(v) and 0 <= v <= 1):',
+      'a mismatch of 100 % (a zero parameter) accepted', ["tests/test_user_errors.py"]),
+    M('user_input_strict_ignored', 'pushslider_cg/user_input.py',
+      '(value <= minimum if strict else value < minimum)',
+      '(value < minimum)',
+      'a strict option minimum accepted (--duration 0)', ["tests/test_user_errors.py"]),
+    M('main_unknown_exit_1', 'pushslider_cg/__main__.py',
+      '              file=sys.stderr)\n        return 2',
+      '              file=sys.stderr)\n        return 1',
+      'an unknown command exits 1, not 2', ["tests/test_cli.py"]),
+    M("harness_rk4_half_step", "pushslider_cg/embedded/csrc/pscg_fom_harness.c",
+      "    for (i = 0; i < 4; ++i) t[i] = x[i] + 0.5 * dt * k2[i];",
+      "    for (i = 0; i < 4; ++i) t[i] = x[i] + 0.5 * dt * k1[i];",
+      "C plant: RK4's third stage from k1, not k2", ["tests/test_ccontroller.py"]),
+    M("cbench_results_every_repeat", "pushslider_cg/embedded/csrc/pscg_fom_bench.c",
+      "      if (results && rep == 0) results[k] = r;", "      if (results && rep == 1) results[k] = r;",
+      "C tick timing keeps the results of the second replay (none with one)", ["tests/test_ccontroller.py"]),
+    M('init_lazy_not_renamed', 'pushslider_cg/__init__.py',
+      '_RENAMED.get(name, name))',
+      'name)',
+      'the lazy API loses its renamed names', ["tests/test_api.py"]),
 ]
+
+
+# mutants of modules that need an optional package: not run (and not scored) without it
+NEEDS = {"clarabel_any_status_ok": "clarabel", "mujoco_solimp_order": "mujoco"}
+
+
+def missing_package(m: Mutant) -> str | None:
+    import importlib.util
+
+    pkg = NEEDS.get(m.id)
+    return pkg if pkg and importlib.util.find_spec(pkg) is None else None
 
 
 def copy_repo(dst: Path) -> None:
@@ -255,6 +571,8 @@ def all_test_files(root: Path) -> list:
 
 
 def run_mutant(m: Mutant, base_build: Path, deselect: list, timeout: float, first_only: bool = False) -> dict:
+    if missing_package(m):
+        return {"id": m.id, "result": "not run", "test": f"needs {missing_package(m)}", "seconds": 0.0}
     with tempfile.TemporaryDirectory(prefix=f"mutant-{m.id}-") as tmp:
         root, build = Path(tmp) / "repo", Path(tmp) / "build"
         copy_repo(root)
@@ -298,7 +616,7 @@ def table(rows: list, mutants: dict) -> str:
     for r in rows:
         lines.append(f"| `{r['id']}` | {mutants[r['id']].why} ({mutants[r['id']].file.split('/')[-1]}) | "
                      f"{r['result']} | {r['test'] and '`' + r['test'] + '`'} |")
-    applied = [r for r in rows if r["result"] != "not applied"]
+    applied = [r for r in rows if r["result"] not in ("not applied", "not run")]
     caught = sum(r["result"] == "caught" for r in applied)
     lines.append("")
     lines.append(f"score: {caught} / {len(applied)} caught = {100.0 * caught / max(len(applied), 1):.1f} %")
@@ -314,15 +632,23 @@ def main(argv=None) -> int:
     ap.add_argument("--first-only", action="store_true",
                     help="run only each mutant's mapped test files (a quick look; survivors may be caught later)")
     ap.add_argument("--out", type=Path, default=None, help="also write the table here (markdown)")
+    ap.add_argument("--seed-build", type=Path, default=None,
+                    help="with --no-baseline: copy this build cache (e.g. ~/.cache/pushslider_cg) as the mutants' "
+                         "starting build, so that an unmutated C library is not compiled again per mutant")
     a = ap.parse_args(argv)
     sel = [m for m in MUTANTS if a.only is None or any(m.id.startswith(p) for p in a.only)]
     if a.list:
         for m in sel:
-            print(f"{m.id:28s} {m.file:34s} {m.why}")
+            print(f"{m.id:30s} {m.file:46s} {m.why}  [{', '.join(m.tests)}]")
         return 0
     with tempfile.TemporaryDirectory(prefix="mutant-build-") as bb:
         base_build = Path(bb)
         deselect = []
+        if a.seed_build is not None:
+            if not a.seed_build.is_dir():
+                print(f"error: --seed-build {a.seed_build}: not a folder", file=sys.stderr)
+                return 2
+            shutil.copytree(a.seed_build, base_build, symlinks=True, dirs_exist_ok=True)
         if not a.no_baseline:
             deselect, dt, tail = baseline(base_build, a.timeout)
             print(f"baseline suite: {tail} ({dt:.0f} s); failing there, deselected: {deselect or 'none'}", flush=True)

@@ -182,6 +182,9 @@ class FOMController:
         if r.ok and not (r.z is not None and np.all(np.isfinite(r.z)) and np.isfinite(r.cost)):
             return QPResult(False, f"{r.status} but non-finite solution", None, float("nan"), r.iterations,
                             r.solve_time_s)
+        if r.ok and np.shape(r.z) != (t.nz,):  # a backend fault, not an answer: unpack would raise in control()
+            return QPResult(False, f"{r.status} but a point of shape {np.shape(r.z)}, not ({t.nz},)", None,
+                            float("nan"), r.iterations, r.solve_time_s)
         return r
 
     @exclusive

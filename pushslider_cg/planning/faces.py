@@ -13,7 +13,7 @@ half width).  The speed of the centre is ``speed`` on every push: the pusher's n
 raised on turns to keep it, up to 0.9 of v_n_max and v_t_max (slower where it cannot).
 
 Between two pushes the slider rests while the pusher moves: along the face, to a new
-contact offset (a slide at v_n = 0, ``slide_speed``), or round the slider to another face
+contact offset (a slide at v_n = 0, ``slide_speed``, by default 0.9 v_t_max), or round the slider to another face
 (``relocation_path``: out along the face's outward normal to a clearance, along the
 slider's convex hull grown by the pusher radius and the clearance, and in to the new
 contact, at ``relocation_speed``, by default v_n_max).  Both cost time.
@@ -57,10 +57,10 @@ class FacePlannerSettings:
     speed: the slider centre's speed on every push, m/s.
     turn_fraction: fraction of the usable contact range (USABLE of a face's half width) the
         turns use, in (0, 1): more turns tighter and leaves less room for the feedback.
-    approach_length: straight run-in to the last goal, m.
+    approach_length: straight run-in to every goal, m.
     heading_samples: candidate headings at each point goal.
     relocation_speed: pusher speed when it moves round the slider, m/s (None: v_n_max).
-    slide_speed: pusher speed along a face when it moves the contact point, m/s.
+    slide_speed: pusher speed along a face when it moves the contact point, m/s (None: 0.9 v_t_max).
     clearance: gap the pusher keeps from the slider when it moves round it, m.
     pusher_radius: m.
     """
@@ -70,7 +70,7 @@ class FacePlannerSettings:
     approach_length: float = 0.03
     heading_samples: int = 36
     relocation_speed: float | None = None
-    slide_speed: float = 0.05
+    slide_speed: float | None = None
     clearance: float = 0.003
     pusher_radius: float = 0.005
 
@@ -90,7 +90,8 @@ class FacePlannerSettings:
             raise ValueError(f"planner.heading_samples must be an integer in [4, 720], got {n!r}")
         if self.relocation_speed is not None:
             s("relocation_speed", check_positive("planner.relocation_speed", self.relocation_speed))
-        s("slide_speed", check_positive("planner.slide_speed", self.slide_speed))
+        if self.slide_speed is not None:
+            s("slide_speed", check_positive("planner.slide_speed", self.slide_speed))
         c = check_finite("planner.clearance", self.clearance)
         if not 0.0 <= c <= 0.1:
             raise ValueError(f"planner.clearance must lie in [0, 0.1] m, got {self.clearance!r}")
@@ -270,29 +271,27 @@ def _walk(poly: np.ndarray, s1: float, s2: float) -> np.ndarray:
 
 
 def _exit_point(poly: np.ndarray, p: np.ndarray, n: np.ndarray) -> np.ndarray:
-    """Where the ray p + t n (t >= 0) leaves the closed polyline (p inside or on it)."""
-    a, b = poly, np.roll(poly, -1, axis=0)
-    best = None
-    for pa, pb in zip(a, b):
-        d = pb - pa
-        M = np.array([[n[0], -d[0]], [n[1], -d[1]]])
-        det = np.linalg.det(M)
-        if abs(det) < 1e-15:
-            continue
-        t, s = np.linalg.solve(M, pa - p)
-        if t >= -1e-12 and -1e-12 <= s <= 1 + 1e-12 and (best is None or t > best):
-            best = t
-    return p + (0.0 if best is None else best) * n
+    """Where the ray p + t n (t >= 0) leaves the closed polyline (p inside or on it): the
+    farthest crossing of every edge (solved for all edges at once, Cramer's rule)."""
+    a = poly
+    d = np.roll(poly, -1, axis=0) - a
+    det = -n[0] * d[:, 1] + d[:, 0] * n[1]  # det [[n, -d]]
+    r = a - p
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (-r[:, 0] * d[:, 1] + d[:, 0] * r[:, 1]) / det
+        s = (n[0] * r[:, 1] - n[1] * r[:, 0]) / det
+    ok = (np.abs(det) > 1e-15) & (t >= -1e-12) & (s >= -1e-12) & (s <= 1 + 1e-12)
+    return p + (float(t[ok].max()) if ok.any() else 0.0) * n
 
 
-def relocation_path(shape, face_from, p_from: float, face_to, p_to: float, settings: FacePlannerSettings
-                    ) -> np.ndarray:
+def relocation_path(shape, face_from, p_from: float, face_to, p_to: float, settings: FacePlannerSettings,
+                    hull: np.ndarray | None = None) -> np.ndarray:
     """The pusher centre's path (n, 2), body frame, from touching face ``face_from`` at p_from to
     touching ``face_to`` at p_to: out along the outward normal to the grown hull, along it the
     shorter way, and in."""
     r_touch = settings.pusher_radius
     r_free = settings.pusher_radius + settings.clearance
-    poly = grown_hull(shape.vertices, r_free)
+    poly = grown_hull(shape.vertices, r_free) if hull is None else hull  # (a planner keeps its own)
     pts = []
     for face, p in ((face_from, p_from), (face_to, p_to)):
         n_out = -np.array([math.cos(face.psi), math.sin(face.psi)])
@@ -373,6 +372,38 @@ class FaceSchedule:
         plan.goal_times = []
         return plan
 
+    def phase_times(self) -> np.ndarray:
+        """Start time of each phase and the end of the last, s."""
+        return np.concatenate([[0.0], np.cumsum([ph.duration for ph in self.phases])])
+
+    def state_at(self, tau) -> np.ndarray:
+        """Planned world states (4, n) at times tau (n,) along the route: the exact flow of each
+        push, the slider at rest while the pusher relocates."""
+        tau = np.clip(np.atleast_1d(np.asarray(tau, float)), 0.0, self.total_time)
+        bounds = self.phase_times()
+        k = np.clip(np.searchsorted(bounds, tau, side="right") - 1, 0, len(self.phases) - 1)
+        out = np.empty((NX, tau.size))
+        for i in np.unique(k):
+            m = k == i
+            ph = self.phases[i]
+            if isinstance(ph, Push):
+                out[:, m] = flow(np.repeat(ph.start[:, None], m.sum(), axis=1),
+                                 np.repeat(ph.twist[:, None], m.sum(), axis=1), tau[m] - bounds[i])
+            else:
+                out[:, m] = ph.start[:, None]
+        return out
+
+    def pusher_paths(self) -> list:
+        """(start time s, world-frame path (n, 2)) of every move of the pusher round the slider."""
+        out, t = [], 0.0
+        for ph in self.phases:
+            if isinstance(ph, Relocate) and ph.path is not None:
+                c, s_ = math.cos(ph.start[2]), math.sin(ph.start[2])
+                R = np.array([[c, -s_], [s_, c]])
+                out.append((t, ph.path @ R.T + ph.start[:2]))
+            t += ph.duration
+        return out
+
     def world_path(self, h: float = 0.05) -> np.ndarray:
         """The planned states (4, n) of the whole route (relocations as rests), for plots."""
         xs = []
@@ -418,6 +449,8 @@ class FacePlanner:
         self.motions = face_motions(shape, slider, self.mpc, self.settings, model)
         self.faces = {f.index: f for f in shape.faces}
         self.v_reloc = self.settings.relocation_speed or self.mpc.v_n_max
+        self.v_slide = self.settings.slide_speed or 0.9 * self.mpc.v_t_max
+        self.hull = grown_hull(shape.vertices, self.settings.pusher_radius + self.settings.clearance)
         F = len(self.motions)
         self.reloc = np.zeros((F, 3, F, 3))
         for a, ma in enumerate(self.motions):
@@ -426,10 +459,19 @@ class FacePlanner:
                     for eb in range(3):
                         self.reloc[a, ea, b, eb] = self.relocation_time(ma.face, ma.p_y[ea], mb.face, mb.p_y[eb])
 
+    def with_slider(self, slider: SliderParams, model=None) -> "FacePlanner":
+        """The same planner for another model of the same shape (an adapted c): the pushes are
+        computed again, the relocation table (geometry only) is kept."""
+        new = object.__new__(FacePlanner)
+        new.__dict__.update(self.__dict__)
+        new.slider = slider
+        new.motions = face_motions(self.shape, slider, self.mpc, self.settings, model)
+        return new
+
     def relocation_time(self, face_a: int, p_a: float, face_b: int, p_b: float) -> float:
         if face_a == face_b:
-            return abs(p_a - p_b) / self.settings.slide_speed
-        path = relocation_path(self.shape, self.faces[face_a], p_a, self.faces[face_b], p_b, self.settings)
+            return abs(p_a - p_b) / self.v_slide
+        path = relocation_path(self.shape, self.faces[face_a], p_a, self.faces[face_b], p_b, self.settings, self.hull)
         return path_length(path) / self.v_reloc
 
     # -----------------------------------------------------------------
@@ -457,7 +499,7 @@ class FacePlanner:
         cost = None  # (n_prev, F, 3) after the first stage
         back = []
         for gi, g in enumerate(goals):
-            last = gi == len(goals) - 1
+            last = True  # every goal has its run-in (a push ends at rest at each goal: the feedback settles first)
             th = np.array([g.theta]) if g.theta is not None else np.arange(st.heading_samples) * (2 * math.pi / st.heading_samples)
             n_prev, n_next = len(prev_th), len(th)
             new_cost = np.full((n_next, F, 3), np.inf)
@@ -486,11 +528,11 @@ class FacePlanner:
                     lengths = np.stack(np.broadcast_arrays(*words[w])) * m.radius  # (3, n_prev, n_next)
                     ok = np.all(np.isfinite(lengths), axis=0)
                     lengths = np.where(np.isfinite(lengths), lengths, 0.0)
-                    tw = _word_time(w, lengths, m.speed, m.delta, st.slide_speed)
+                    tw = _word_time(w, lengths, m.speed, m.delta, self.v_slide)
                     first = _level_of(w, lengths, "first")
                     lastl = _level_of(w, lengths, "last")
                     if last:  # the straight run-in
-                        tw = tw + st.approach_length / m.speed[1] + np.abs(lastl - 1) * m.delta / st.slide_speed
+                        tw = tw + st.approach_length / m.speed[1] + np.abs(lastl - 1) * m.delta / self.v_slide
                         lastl = np.ones_like(lastl)
                     c = np.take_along_axis(best_f, first, 1) if best_f.shape[0] == n_prev else best_f[0][first]
                     total = np.where(ok, c + tw, np.inf)  # (n_prev, n_next)
@@ -534,7 +576,7 @@ class FacePlanner:
         cur_face, cur_p = face, float(start[3])
         for gi, (g, th_g, k, w) in enumerate(legs):
             m = self.motions[k]
-            last = gi == len(legs) - 1
+            last = True  # as in plan(): every goal has its run-in
             a1 = th_g + m.psi
             ex = g.xy[0] - (st.approach_length * math.cos(a1) if last else 0.0)
             ey = g.xy[1] - (st.approach_length * math.sin(a1) if last else 0.0)
@@ -558,7 +600,7 @@ class FacePlanner:
                 if (m.face, p) != (cur_face, cur_p):
                     kind_r = "slide" if m.face == cur_face else "switch"
                     path = None if kind_r == "slide" else relocation_path(
-                        self.shape, self.faces[cur_face], cur_p, self.faces[m.face], p, st)
+                        self.shape, self.faces[cur_face], cur_p, self.faces[m.face], p, st, self.hull)
                     phases.append(Relocate(cur_face, cur_p, m.face, p, self.relocation_time(cur_face, cur_p, m.face, p),
                                            kind_r, path, start=x.copy()))
                     cur_face, cur_p = m.face, p

@@ -149,12 +149,34 @@ def _violation(plan, obstacles, margin, a, b):
     return float(np.sum(short * dt)), (float(tau[k]), int(np.argmin(c[:, k])))
 
 
+def _pusher_violation(plan, obstacles, margin):
+    """The same for the pusher disc on its moves round the slider (a face plan's), or (0, None)."""
+    if not hasattr(plan, "pusher_clearance"):
+        return 0.0, None
+    c, t, j = plan.pusher_clearance(obstacles, plan.pusher_radius)
+    if is_clear(c, margin):
+        return 0.0, None
+    return float(margin - c) * 0.1, (t, j)  # weighted as a tenth of a second of footprint violation
+
+
+def _route_violation(plan, obstacles, margin, a, b):
+    """Footprint and pusher together: the summed violation and the first hit in time."""
+    v1, h1 = _violation(plan, obstacles, margin, a, b)
+    v2, h2 = _pusher_violation(plan, obstacles, margin)
+    hits = [h for h in (h1, h2) if h is not None]
+    return v1 + v2, (min(hits) if hits else None)
+
+
 _ROUTES: dict = {}  # a route planned before the run (the check) is not planned again by the run
 
 
-def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: float, strict: bool = True):
+def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: float, strict: bool = True,
+                     planner=None):
     """A planner.Plan through ``goals`` whose footprint keeps ``margin`` from every obstacle
     (see the module docstring); its goal_times are the real goals' (via points dropped).
+    ``planner(start, goals) -> Plan`` replaces the Dubins planner (the face planner's route,
+    whose pusher moves round the slider keep the margin too; not cached: it depends on the
+    pusher's face); ``plan.is_goal`` marks the real goals among the route's.
     A start already nearer an obstacle than the margin (a push moved it there) asks only
     that the route keep the start's clearance less 1 mm.  No clear route: PlanningError
     when ``strict`` (the plan before the run), else the route found with the least
@@ -167,7 +189,7 @@ def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: flo
     obstacles = tuple(tuple(float(v) for v in o) for o in obstacles)
     key = (tuple(np.round(np.asarray(start, float), 12)), tuple((g.xy, g.theta) for g in goals), slider, mpc,
            settings, obstacles, margin)
-    if key in _ROUTES:
+    if planner is None and key in _ROUTES:
         return _ROUTES[key]
     a, b = slider.a, slider.b
     c0 = min_clearance(np.asarray(start, float)[:3, None], obstacles, a, b)[0]
@@ -186,14 +208,14 @@ def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: flo
 
     def plan_of(seq):
         try:
-            return plan_path(start, seq, slider, mpc, settings)
+            return plan_path(start, seq, slider, mpc, settings) if planner is None else planner(start, seq)
         except PlanningError:
             return None
 
     best = plan_of(seq)
     if best is None:
-        raise PlanningError("no Dubins route through the goals")
-    viol, hit = _violation(best, obstacles, margin, a, b)
+        raise PlanningError("no route through the goals" + (" (Dubins)" if planner is None else ""))
+    viol, hit = _route_violation(best, obstacles, margin, a, b)
     foot = 0.5 * math.hypot(a, b)
     tried = 0
     for tried in range(1, MAX_DETOURS + 1):
@@ -202,13 +224,15 @@ def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: flo
         t_hit, j = hit
         leg = min(int(np.searchsorted(np.asarray(best.goal_times), t_hit)), len(seq) - 1)  # the goal after the hit
         cands = []
-        for via in _via_points(obstacles, j, margin + foot, start if leg == 0 else None):
+        # a face route costs ~10x a Dubins route to plan: half the angles, the two nearest rings
+        rings = (RING_ANGLES, RING_GAPS) if planner is None else (RING_ANGLES // 2, RING_GAPS[:2])
+        for via in _via_points(obstacles, j, margin + foot, start if leg == 0 else None, *rings):
             if min(math.hypot(via[0] - ox, via[1] - oy) - r for ox, oy, r in obstacles) < margin + foot:
                 continue  # a via point the footprint cannot stand on
             trial = seq[:leg] + [Goal(via, None)] + seq[leg:]
             p = plan_of(trial)
             if p is not None:
-                v, h2 = _violation(p, obstacles, margin, a, b)
+                v, h2 = _route_violation(p, obstacles, margin, a, b)
                 cands.append((v, p.t_end, trial, p, h2))
         if not cands:
             break
@@ -227,25 +251,27 @@ def plan_clear_route(start, goals, slider, mpc, settings, obstacles, margin: flo
     best.goal_times = [t for t, g in zip(best.goal_times, is_goal) if g]
     best.headings = [hd for hd, g in zip(best.headings, is_goal) if g]
     best.via_points = [list(g.xy) for g, real in zip(seq, is_goal) if not real]
+    best.is_goal = is_goal
     best.plan_time_s = time.perf_counter() - t0
-    if best.clear:  # (a least-violating route is not kept: a strict call must not find it)
+    if best.clear and planner is None:  # (a least-violating route is not kept: a strict call must not find it)
         _ROUTES[key] = best
     if len(_ROUTES) > 64:
         _ROUTES.pop(next(iter(_ROUTES)))
     return best
 
 
-def _via_points(obstacles, hit: int, reach: float, start=None) -> list:
+def _via_points(obstacles, hit: int, reach: float, start=None, n_angles: int = RING_ANGLES,
+                gaps: tuple = RING_GAPS) -> list:
     """Candidate via points: rings (RING_GAPS beyond ``reach``, RING_ANGLES each) around the
     obstacle hit and every obstacle within 0.3 m of it (a field is passed around as a whole),
     and, on the first leg, a ring around the start (room to turn away from a wall)."""
     hx, hy, hr = obstacles[hit]
     out = []
-    angles = np.arange(RING_ANGLES) * (2 * math.pi / RING_ANGLES)
+    angles = np.arange(n_angles) * (2 * math.pi / n_angles)
     for ox, oy, r in obstacles:
         if math.hypot(ox - hx, oy - hy) - r - hr > 0.3:
             continue
-        for extra in RING_GAPS:
+        for extra in gaps:
             ring = r + reach + extra
             out += [(ox + ring * math.cos(t), oy + ring * math.sin(t)) for t in angles]
     if start is not None:

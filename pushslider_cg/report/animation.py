@@ -1,5 +1,6 @@
-"""An animation of a run: the slider's outline, the pusher as a disc on its face (at p_y, or
-backed away while separated), the nominal, the goals with their tolerance rings and heading
+"""An animation of a run: the slider's outline (its real shape), the pusher as a disc on its
+active face (at p_y, or backed away while separated; along its dashed path round the resting
+slider while it moves to another face, the switch marked with the new face's number), the nominal, the goals with their tolerance rings and heading
 arrows (green once reached), the obstacles, the path so far and the time.
 
 ``animate`` writes a GIF (Pillow, which matplotlib depends on) or an MP4 (matplotlib's
@@ -23,8 +24,9 @@ import numpy as np
 from ..dynamics.params import SliderParams
 from .palette import GOAL_PENDING_COLOR, GOAL_REACHED_COLOR, PUSHER_COLOR
 from .run_files import record_of, require_matplotlib
-from .scene import (ARROW_FRACTION, RunArrays, body_to_world, draw_goal, goals_of, pusher_centre, pusher_radius,
-                    recolor, scene_span, slider_geometry)
+from .scene import (ARROW_FRACTION, RunArrays, body_to_world, draw_goal, draw_relocation, goals_of, outward_normal,
+                    pusher_centre, pusher_radius, recolor, relocations, scene_span, slider_geometry, slider_reach,
+                    slider_size)
 
 __all__ = ["animate", "check_target", "frame_times", "AnimateOption", "animate_run", "FORMATS"]
 
@@ -99,7 +101,7 @@ class _Scene:
         from matplotlib.lines import Line2D
         from matplotlib.patches import Circle
 
-        from .plots import draw_nominal
+        from .plots import draw_nominal, relocation_handles, shape_label
 
         self.run, self.slider, self.summary = run, slider, summary
         self.fig = Figure(figsize=(WIDTH_IN, 4.8), dpi=DPI, layout="constrained")
@@ -121,6 +123,15 @@ class _Scene:
                        draw_goal(ax, i + 1, g["goal"], tol, GOAL_PENDING_COLOR, ARROW_FRACTION * span))
                       for i, g in enumerate(goals)]
         self.reached = [False] * len(self.goals)
+        # each move between faces: its path from its start on, its switch marker from the switch on
+        self.relocs = relocations(run, scenario)
+        self.reloc_arts = []
+        for r in self.relocs:
+            arts = draw_relocation(ax, r, slider, pusher_radius(summary))
+            path_arts = arts[:1] if r.world_path is not None else []
+            for a in arts:
+                a.set_visible(False)
+            self.reloc_arts.append((r, path_arts, arts[len(path_arts):]))
         self.trail, = ax.plot([], [], color="black", lw=1.2, zorder=4)
         self.outline, = ax.plot([], [], color="tab:blue", lw=1.6, zorder=5)
         self.face, = ax.plot([], [], color="tab:blue", lw=3.5, solid_capstyle="butt", zorder=5)
@@ -135,11 +146,11 @@ class _Scene:
                                label="goal (numbered)"),
                         Line2D([], [], ls="none", marker="o", ms=10, mfc="none", mec=GOAL_REACHED_COLOR, mew=1.4,
                                label="goal reached")]
-        handles += [Line2D([], [], color="tab:blue", lw=1.6, label=f"slider {slider.a * 1e3:.0f} × "
-                                                                   f"{slider.b * 1e3:.0f} mm (face bold)"),
+        handles += [Line2D([], [], color="tab:blue", lw=1.6, label=f"slider {shape_label(slider)}\n(face bold)"),
                     Line2D([], [], ls="none", marker="o", ms=7, mfc=PUSHER_COLOR, mec="black",
                            label=f"pusher r = {self.radius * 1e3:g} mm"),
                     Line2D([], [], color="black", lw=1.2, label="path so far")]
+        handles += relocation_handles(self.relocs)
         (x0, x1), (y0, y1) = self._limits(span)
         if (y1 - y0) / (x1 - x0) > 0.6:  # a tall scene: the legend beside it
             ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, framealpha=0.9)
@@ -165,7 +176,7 @@ class _Scene:
         if np.all(np.isfinite([lim.x0, lim.y0, lim.x1, lim.y1])):
             pts.append(np.array([[lim.x0, lim.y0], [lim.x1, lim.y1]]))
         p = np.vstack(pts)
-        margin = 0.5 * math.hypot(self.slider.a, self.slider.b) + 0.03 * span
+        margin = slider_reach(self.slider) + 0.03 * span
         lims = [(p[:, i].min() - margin, p[:, i].max() + margin) for i in (0, 1)]
         self.ax.set_xlim(*lims[0])
         self.ax.set_ylim(*lims[1])
@@ -173,14 +184,27 @@ class _Scene:
 
     def freeze_layout(self) -> None:
         """Lay the figure out once (the first frame): the rest only move artists, and the
-        constrained layout would otherwise be solved again for every frame."""
+        constrained layout would otherwise be solved again for every frame.  A legend beside the
+        axes that runs past the figure's right edge (a scene whose equal-aspect axes take the
+        whole width) widens the figure by as much, and the layout is solved again."""
         self.fig.canvas.draw()
+        legend = self.ax.get_legend()
+        for _ in range(3):
+            over = 0.0 if legend is None else legend.get_window_extent().x1 - self.fig.bbox.x1
+            if over <= 0.5:
+                break
+            # twice the overrun: the layout centres the axes in the wider figure (half of it goes left);
+            # an even width: an MP4's yuv420p needs one
+            px = 2 * math.ceil((self.fig.bbox.width + 2.0 * over + 6.0) / 2)
+            self.fig.set_size_inches(px / self.fig.dpi, self.fig.get_size_inches()[1])
+            self.fig.canvas.draw()
         self.fig.set_layout_engine("none")
 
     def render(self, t: float) -> np.ndarray:
         """The frame at time t as an (h, w, 3) array.  What does not move (axes, text, legend,
         nominal: nine tenths of the drawing time) is drawn once and copied back each frame
-        (blitting), and drawn again only when a goal changes colour."""
+        (blitting), and drawn again only when a goal changes colour or a face switch's path or
+        marker appears."""
         canvas = self.fig.canvas
         changed = self.show(t)
         if self._background is None or changed:
@@ -196,23 +220,38 @@ class _Scene:
 
     def show(self, t: float) -> bool:
         """Move the slider, the pusher, the trail and the clock to time t; True when a goal
-        was reached since the last call (its colour changed)."""
+        was reached or a relocation path or switch marker appeared since the last call."""
         run, slider = self.run, self.slider
         if len(run.t) == 0:
             return False
         state = np.array([np.interp(t, run.t, run.x[:, i]) for i in range(4)])
         k = max(int(np.searchsorted(run.t, t, side="right")) - 1, 0)
-        outline, face = slider_geometry(slider)
+        face = int(run.face[k])
+        if k + 1 < len(run.t) and run.face[k + 1] != face:  # p_y of the next state is on another face
+            state[3] = run.x[k, 3]
+        outline, face_ends = slider_geometry(slider, face)
         self.outline.set_data(*body_to_world(state, outline).T)
-        self.face.set_data(*body_to_world(state, face).T)
+        self.face.set_data(*body_to_world(state, face_ends).T)
         self.centre.set_data([state[0]], [state[1]])
-        centre = pusher_centre(state, slider, self.radius, float(run.gap[k]))
+        moving = next((r for r in self.relocs if r.t_start <= t < r.t_switch - 1e-9), None)
+        centre = moving.pusher_at(t) if moving is not None else None
+        if centre is None:  # on its face
+            centre = pusher_centre(state, slider, self.radius, float(run.gap[k]), face)
+            out = body_to_world([0.0, 0.0, state[2]], [outward_normal(slider, face)])[0]
+        else:  # round the slider: the shaft points away from the slider's centre
+            out = (centre - state[:2]) / (np.linalg.norm(centre - state[:2]) or 1.0)
         self.pusher.set_center(centre)
-        back = body_to_world(state, [[-slider.a / 2 - self.radius - float(run.gap[k]) - SHAFT_A * slider.a, state[3]]])[0]
+        back = centre + SHAFT_A * slider_size(slider)[0] * out
         self.shaft.set_data([centre[0], back[0]], [centre[1], back[1]])
         done = run.t <= t
         self.trail.set_data(np.r_[run.x[done, 0], state[0]], np.r_[run.x[done, 1], state[1]])
         changed = False
+        for r, path_arts, switch_arts in self.reloc_arts:  # appear when they happen (the background is redrawn)
+            for arts, t_on in ((path_arts, r.t_start), (switch_arts, r.t_switch)):
+                if arts and not arts[0].get_visible() and t >= t_on - 1e-9:
+                    for a in arts:
+                        a.set_visible(True)
+                    changed = True
         for i, (t_reached, artists) in enumerate(self.goals):
             if not self.reached[i] and t >= t_reached - 1e-9:
                 recolor(artists, GOAL_REACHED_COLOR)

@@ -12,6 +12,10 @@ from __future__ import annotations
 from ..mpc.families import runs
 
 PUSHER_COLOR = "tab:red"
+# a face switch is the pusher's move (round the slider onto another face): the pusher's colour, in
+# the plane (its dashed path, the landing diamond) and over time (errors.png's switch lines, beside
+# which nothing of a face run is red)
+FACE_SWITCH_COLOR = PUSHER_COLOR
 EVENT_COLOR = "tab:purple"  # scripted events: perturbation, goal switches
 GOAL_REACHED_COLOR = "tab:green"
 GOAL_PENDING_COLOR = "tab:orange"

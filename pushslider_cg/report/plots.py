@@ -16,10 +16,12 @@ from ..dynamics.angles import wrap
 from ..dynamics.params import SliderParams
 from ..mpc.families import label as family_label
 from ..simulation.simulate import FINAL_THETA_DEG, FINAL_Y_M, SETTLE_THETA_DEG as _SETTLE_THETA_DEG, SETTLE_Y_M, RunLog
-from .palette import EVENT_COLOR, PUSHER_COLOR, family_color, goal_index_color, plant_mode_color
+from .palette import EVENT_COLOR, FACE_SWITCH_COLOR, PUSHER_COLOR, family_color, goal_index_color, plant_mode_color
 from .scene import RunArrays as _Run
-from .scene import (break_at_wraps, body_to_world as _body_to_world, draw_goal, goal_color, goals_of, pusher_centre,
-                    pusher_radius, scene_span, slider_geometry as _slider_geometry, ARROW_FRACTION)
+from .scene import (break_at_wraps, body_to_world as _body_to_world, draw_goal, draw_relocation, face_count, goal_color,
+                    goals_of, pusher_centre, pusher_radius, relocations, scene_span, slider_geometry as _slider_geometry,
+                    slider_size, ARROW_FRACTION)
+from ..dynamics.geometry import shape_of
 
 __all__ = ["make_plots", "figures", "FIGURE_NAMES"]
 
@@ -186,11 +188,12 @@ def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
     radius = pusher_radius(summary)
     _draw_snapshots(ax, run, slider, cmap, norm, radius)
     handles += [
-        Line2D([], [], color=cmap(0.8), lw=1.2, label=f"slider outline {slider.a * 1e3:.0f} × {slider.b * 1e3:.0f} mm\n"
+        Line2D([], [], color=cmap(0.8), lw=1.2, label=f"slider outline {shape_label(slider)}\n"
                                                        "(pushed face bold, + = centre)"),
         Line2D([], [], ls="none", marker="o", mfc=PUSHER_COLOR, mec="black", ms=6,
                label=f"pusher, r = {radius * 1e3:g} mm (to scale)"),
     ]
+    handles += _draw_relocations(ax, run, scenario, slider, radius)
     if k_pert is not None:
         handles += _draw_perturbation(ax, run, scenario, slider, k_pert, radius)
     if summary.get("goals"):
@@ -206,6 +209,39 @@ def _path_figure(run: _Run, summary, scenario, slider: SliderParams):
     cb.set_label("time of outline [s] (lighter = earlier)")
     ax.set_title(_title(summary, "Slider path") + "\n" + _outcome(summary), fontsize=10)
     return fig
+
+
+def shape_label(slider: SliderParams) -> str:
+    """The outline's legend text: a x b of a rectangle, the bounding box of another shape."""
+    w, h = slider_size(slider)
+    if shape_of(slider).kind == "rectangle":
+        return f"{slider.a * 1e3:.0f} × {slider.b * 1e3:.0f} mm"
+    return f"{shape_of(slider).kind} ({w * 1e3:.0f} × {h * 1e3:.0f} mm box)"
+
+
+def relocation_handles(relocs) -> list:
+    """Legend entries of the pusher's moves between faces (none when the run had none)."""
+    from matplotlib.lines import Line2D
+
+    if not relocs:
+        return []
+    handles = []
+    if any(r.world_path is not None for r in relocs):
+        handles.append(Line2D([], [], color=PUSHER_COLOR, ls="--", lw=1.1, label="pusher's path round the\n"
+                                                                                   "slider (slider at rest)"))
+    # short lines: the animation's legend has little room beside its axes
+    handles.append(Line2D([], [], ls="none", marker="D", ms=5, mfc="white", mec=FACE_SWITCH_COLOR, mew=1.3,
+                          label=f"face switch: the pusher\nlands on face k\n({len(relocs)} switch"
+                                f"{'es' if len(relocs) > 1 else ''}; faces from 1)"))
+    return handles
+
+
+def _draw_relocations(ax, run: _Run, scenario, slider: SliderParams, radius: float) -> list:
+    """Each face switch: the pusher's planned path round the resting slider and where it lands."""
+    relocs = relocations(run, scenario)
+    for r in relocs:
+        draw_relocation(ax, r, slider, radius)
+    return relocation_handles(relocs)
 
 
 def draw_nominal(ax, run: _Run, summary, scenario) -> list:
@@ -278,8 +314,8 @@ def _draw_perturbation(ax, run: _Run, scenario, slider: SliderParams, k: int, ra
     from matplotlib.lines import Line2D
 
     pre, post = _pre_perturbation_state(run, k, scenario), run.x[k]
-    _draw_slider(ax, pre, slider, EVENT_COLOR, radius, ls="--", zorder=5)
-    _draw_slider(ax, post, slider, EVENT_COLOR, radius, zorder=5)
+    _draw_slider(ax, pre, slider, EVENT_COLOR, radius, ls="--", zorder=5, face=int(run.face[k - 1]))
+    _draw_slider(ax, post, slider, EVENT_COLOR, radius, zorder=5, face=int(run.face[k]))
     ax.annotate("", post[:2], pre[:2], arrowprops=dict(arrowstyle="->", color=EVENT_COLOR, lw=1.6), zorder=6)
     ax.plot(*post[:2], marker="*", ms=12, color=EVENT_COLOR, mec="black", mew=0.5, zorder=7)
     return [Line2D([], [], color=EVENT_COLOR, ls="--", lw=1.4, label="just before perturbation"),
@@ -361,32 +397,41 @@ def _draw_plans(ax, scenario):
 
 
 def _draw_snapshots(ax, run: _Run, slider: SliderParams, cmap, norm, radius: float):
-    """Rotated a x b outlines spaced along the way, shaded by time, each with its pusher."""
-    for i in _snapshot_indices(run, slider.a, slider.b):
-        _draw_slider(ax, run.x[i], slider, cmap(norm(run.t[i])), radius, gap=run.gap[i])
+    """Rotated outlines of the slider's shape spaced along the way, shaded by time, each with its
+    pusher on the face it was on."""
+    for i in _snapshot_indices(run, *slider_size(slider)):
+        _draw_slider(ax, run.x[i], slider, cmap(norm(run.t[i])), radius, gap=run.gap[i], face=int(run.face[i]))
 
 
-def _draw_slider(ax, state, slider: SliderParams, color, radius: float, ls="-", zorder=2, gap=0.0):
-    """One outline (pushed face bold, centre '+') and the pusher: a disc of its radius, to scale,
-    touching the face at p_y (or ``gap`` off it)."""
+def _draw_slider(ax, state, slider: SliderParams, color, radius: float, ls="-", zorder=2, gap=0.0, face=0):
+    """One outline (the active face bold, centre '+') and the pusher: a disc of its radius, to
+    scale, touching the active face ``face`` at p_y (or ``gap`` off it)."""
     from matplotlib.patches import Circle
 
-    outline, face = _slider_geometry(slider)
+    outline, face_ends = _slider_geometry(slider, face)
     w = _body_to_world(state, outline)
     ax.plot(w[:, 0], w[:, 1], color=color, ls=ls, lw=1.1, zorder=zorder)
-    f = _body_to_world(state, face)
+    f = _body_to_world(state, face_ends)
     ax.plot(f[:, 0], f[:, 1], color=color, ls=ls, lw=2.8, zorder=zorder, solid_capstyle="butt")
     ax.plot(*state[:2], marker="+", ms=8, mew=1.2, color=color, zorder=5)
-    ax.add_patch(Circle(pusher_centre(state, slider, radius, gap), radius, fc=PUSHER_COLOR, ec="black", lw=0.6,
+    ax.add_patch(Circle(pusher_centre(state, slider, radius, gap, face), radius, fc=PUSHER_COLOR, ec="black", lw=0.6,
                         zorder=7))
 
 
 # ----------------------------------------------------------------------------
 # 2. errors, contact and inputs over time
 # ----------------------------------------------------------------------------
+def is_face_run(run: _Run, summary) -> bool:
+    """A run of the face planner, or one whose pusher was on another face than face 1."""
+    return summary.get("planner") == "faces" or bool(np.any(run.face != 0))
+
+
 def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
     poses = any(len(g["goal"]) == 3 for g in goals_of(summary, scenario)) and summary.get("scenario") != "track"
-    fig, axes = _new_figure((9.0, 11.5 if poses else 9.5), nrows=5 if poses else 4)
+    faces = is_face_run(run, summary)
+    rows = (5 if poses else 4) + faces
+    ratios = None if not faces else [1.0] * (rows - 3) + [0.75, 1.0, 1.0]  # the face panel: a few levels only
+    fig, axes = _new_figure((9.0, (11.5 if poses else 9.5) + 1.6 * faces), nrows=rows, height_ratios=ratios)
     events = _events(summary)
     if summary.get("scenario") == "line":
         _plot_line_errors(axes[0], axes[1], run, summary)
@@ -396,10 +441,17 @@ def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
         plot_track_errors(axes[0], axes[1], run, summary, scenario)
     else:
         _plot_target_errors(axes[0], axes[1], run, summary, scenario, axes[2] if poses else None)
-    _plot_contact(axes[-2], run, slider, summary.get("p_y_max_m"))
+    relocs = relocations(run, scenario) if faces else []
+    if faces:
+        _plot_faces(axes[-3], run, slider, relocs)
+        _plot_face_contact(axes[-2], run, slider, scenario)
+    else:
+        _plot_contact(axes[-2], run, slider, summary.get("p_y_max_m"))
     _plot_inputs(axes[-1], run)
     for i, ax in enumerate(axes):
         _mark_events(ax, events, _t_end(run), label_axis=(i == 0))
+        if faces:
+            mark_switches(ax, relocs, _t_end(run), label_axis=ax is axes[-3])
         ax.grid(True, alpha=0.3)
     _time_axis(axes[-1], run)
     fig.suptitle(_title(summary, "Tracking"), fontsize=11)
@@ -494,12 +546,76 @@ def _plot_target_errors(ax_d, ax_th, run: _Run, summary, scenario, ax_err=None):
         _legend_right(ax_err)
 
 
+def mark_switches(ax, relocs, t_end: float, label_axis=False):
+    """Dash-dotted lines in the pusher's colour at the face switches; labelled just above the axes
+    when asked ("→ face 2 (1.11 s)", faces from 1; close labels stacked in two rows)."""
+    last_frac, row = -1.0, 0
+    for r in relocs:
+        ax.axvline(r.t_switch, color=FACE_SWITCH_COLOR, ls="-.", lw=1.0, alpha=0.8, zorder=1)
+        if not label_axis:
+            continue
+        frac = r.t_switch / t_end if t_end > 0 else 0.0
+        row = 1 - row if frac - last_frac < 0.25 else 0
+        last_frac = frac
+        right = frac > 0.8
+        ax.annotate(f"→ face {r.face_to + 1} ({r.t_switch:.2f} s)", (r.t_switch, 1.0),
+                    xycoords=("data", "axes fraction"), xytext=(-3 if right else 3, 2 + 11 * row),
+                    textcoords="offset points", ha="right" if right else "left", va="bottom", fontsize=8,
+                    color=FACE_SWITCH_COLOR)
+
+
+def _plot_faces(ax, run: _Run, slider: SliderParams, relocs):
+    """The face the pusher is on over time (a step, faces numbered from 1 as printed), and the
+    pusher's moves round the resting slider as bands in the pusher's colour."""
+    n = face_count(slider)
+    if run.t.size:
+        ax.step(run.t, run.face + 1, where="post", color="tab:blue", lw=1.6, label="face the pusher is on")
+    for i, r in enumerate(relocs):
+        if r.t_switch > r.t_start:
+            ax.axvspan(r.t_start, r.t_switch, color=PUSHER_COLOR, alpha=0.15, lw=0,
+                       label="pusher moving round the\nslider (slider at rest)" if i == 0 else None)
+    if relocs:
+        ax.plot([], [], color=FACE_SWITCH_COLOR, ls="-.", lw=1.0, label=f"face switch ({len(relocs)})")
+    used = sorted(set((run.face + 1).tolist())) or [1]
+    ticks = list(range(1, n + 1)) if n <= 10 else used  # every face of a small shape, else those used
+    ax.set_yticks(ticks, [str(k) for k in ticks])
+    ax.set_ylim(min(ticks) - 0.5, max(ticks) + 0.5)
+    ax.set_ylabel("face\n(from 1)")
+    _legend_right(ax)
+
+
+def _plot_face_contact(ax, run: _Run, slider: SliderParams, scenario):
+    """p_y on the active face (broken at each switch: another face's coordinate), the active
+    face's ends and the controller's bound on it (0.8 of the half width the pusher reaches)."""
+    from ..planning.faces import USABLE, reachable_half_width
+
+    shape = shape_of(slider)
+    radius = getattr(getattr(scenario, "face_settings", None), "pusher_radius", 0.005)
+    breaks = np.flatnonzero(np.diff(run.face)) + 1
+    t = np.insert(run.t, breaks, np.nan)
+    ax.plot(t, np.insert(run.x[:, 3] * 1e3, breaks, np.nan), color="tab:blue", label="p_y on the active face")
+    if run.t.size:
+        lo = np.array([shape.faces[f].lo for f in run.face]) * 1e3
+        hi = np.array([shape.faces[f].hi for f in run.face]) * 1e3
+        bound = np.array([USABLE * reachable_half_width(shape, f, radius) for f in shape.faces]) * 1e3
+        ax.step(run.t, hi, where="post", color="black", ls=":", lw=1.0, label="the active face's ends")
+        ax.step(run.t, lo, where="post", color="black", ls=":", lw=1.0)
+        b = bound[run.face]
+        ax.step(run.t, b, where="post", color="tab:gray", ls="-.", lw=1.0, label="MPC bound on that face")
+        ax.step(run.t, -b, where="post", color="tab:gray", ls="-.", lw=1.0)
+    ax.axhline(0.0, color="black", lw=0.6)
+    ax.set_ylabel("contact p_y [mm]\n(on the active face)")
+    _legend_right(ax)
+
+
 def _plot_contact(ax, run: _Run, slider: SliderParams, p_y_max=None):
     ax.plot(run.t, run.x[:, 3] * 1e3, color="tab:blue", label="p_y")
-    half = slider.b / 2 * 1e3
-    for s in (-1, 1):
-        ax.axhline(s * half, color="tab:red", ls=":", lw=1.0,
-                   label=f"face edges ±b/2 = ±{half:.0f} mm" if s > 0 else None)
+    face = shape_of(slider).faces[0]  # the face every controller but the face planner's pushes
+    ends = (face.lo * 1e3, face.hi * 1e3)
+    rect = shape_of(slider).kind == "rectangle"
+    for s, end in zip((-1, 1), ends):
+        ax.axhline(end, color="black", ls=":", lw=1.0, label=(None if s < 0 else f"face edges ±b/2 = ±{ends[1]:.0f} mm"
+                                                              if rect else f"face ends {ends[0]:.0f}, {ends[1]:.0f} mm"))
         if p_y_max is not None:
             ax.axhline(s * p_y_max * 1e3, color="tab:gray", ls="-.", lw=1.0,
                        label=f"MPC bound ±{p_y_max * 1e3:.1f} mm" if s > 0 else None)

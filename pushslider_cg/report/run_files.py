@@ -6,7 +6,8 @@ A folder's scenario is made again from the settings summary.json records, and it
 planned again before the run as the command did (deterministic), so path.png shows the
 same plan; replans made during the run are not in the folder and are not drawn.  The CSV
 holds the state at each tick, not the one after the last tick: the path ends one period
-earlier than the run's own figures.
+earlier than the run's own figures.  The ``face`` column (numbered from 1, as printed) says
+which face each row's p_y is on; a folder written before it existed reads as face 1 throughout.
 """
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..dynamics.geometry import shape_of
 from ..dynamics.params import SLIDER_KEYS, MPCSettings, SliderParams, settings_from_dict
 from ..simulation.simulate import RunLog, Tick, summarize
 
@@ -82,6 +84,11 @@ def _from_folder(folder: pathlib.Path) -> RunRecord:
     if name in PLANNED:
         _plan_again(scenario, model, config.get("mpc") or {})
     log = _read_trajectory(folder / "trajectory.csv", name, summary)
+    faces = len(shape_of(plant).faces)
+    for row, tick in enumerate(log.ticks, start=2):
+        if not 0 <= tick.face < faces:
+            raise ValueError(f"{folder / 'trajectory.csv'}: face {tick.face + 1} in row {row}, but the slider has "
+                             f"{faces} faces (1 to {faces})")
     return RunRecord(log, summary, scenario, plant)
 
 
@@ -134,8 +141,8 @@ def _read_trajectory(path: pathlib.Path, scenario: str, summary: dict) -> RunLog
     except (OSError, UnicodeDecodeError) as e:
         raise ValueError(f"{path} cannot be read ({e})") from None
     header, rows = (rows[0], rows[1:]) if rows else ([], [])
-    cols = {n: _column(header, n) for n in ("t", "x", "y", "theta", "p_y", "v_n", "v_t", "family", "plant_mode",
-                                            "tick_ms", "fallback")}
+    cols = {n: _column(header, n) for n in ("t", "x", "y", "theta", "p_y", "face", "v_n", "v_t", "family",
+                                            "plant_mode", "tick_ms", "fallback")}
     missing = [n for n in ("t", "x", "y", "theta", "p_y", "v_n", "v_t") if cols[n][0] is None]
     if missing:
         raise ValueError(f"{path}: no column {', '.join(missing)} (header: {','.join(header)})")
@@ -143,6 +150,12 @@ def _read_trajectory(path: pathlib.Path, scenario: str, summary: dict) -> RunLog
     def number(row, n, default=0.0):
         i, factor = cols[n]
         return default if i is None or i >= len(row) or row[i] == "" else float(row[i]) * factor
+
+    def face(row):  # numbered from 1 in the file, from 0 in a Tick; absent (older folders): face 1
+        v = number(row, "face", 1.0)
+        if v != int(v):
+            raise ValueError(f"face {v:g} is not a whole number")
+        return int(v) - 1
 
     def text(row, n, default=""):
         i = cols[n][0]
@@ -155,7 +168,7 @@ def _read_trajectory(path: pathlib.Path, scenario: str, summary: dict) -> RunLog
             log.ticks.append(Tick(t=number(r, "t"), x=np.array([number(r, n) for n in ("x", "y", "theta", "p_y")]),
                                   u=np.array([number(r, "v_n"), number(r, "v_t")]), family=text(r, "family", "?"),
                                   plant_mode=text(r, "plant_mode", "stick"), tick_s=number(r, "tick_ms") * 1e-3,
-                                  costs={}, fallback=text(r, "fallback") or None))
+                                  costs={}, fallback=text(r, "fallback") or None, face=face(r)))
     except ValueError as e:
         raise ValueError(f"{path}: not a number in row {len(log.ticks) + 2} ({e})") from None
     if log.ticks:

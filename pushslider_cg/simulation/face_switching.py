@@ -64,7 +64,10 @@ class FacePlant:
         psi = self.contact.psi[self.contact.face]
         xf = np.array(x, float)
         xf[2] += psi
-        r = self.plants[self.contact.face].step(xf, u, h, substeps)
+        plant = self.plants[self.contact.face]
+        if hasattr(plant, "expect_separation"):  # MuJoCo: a relocation is no contact loss
+            plant.expect_separation = self.contact.command is not None
+        r = plant.step(xf, u, h, substeps)
         r.x = np.array(r.x, float)
         r.x[2] -= psi
         return r
@@ -77,6 +80,36 @@ class FaceController:
     def __init__(self, contact: FaceContact, controllers: dict, slider):
         self.contact, self.controllers, self.slider = contact, controllers, slider
         self.settings = next(iter(controllers.values())).settings
+        if all(hasattr(c, "model_now") for c in controllers.values()):
+            self.model_now = self._model_now  # the scenario plans with the adapted c (adaptation.py)
+
+    def _model_now(self):
+        """The world model with the latest confident estimate of c of any face's controller (the
+        configured c until one is confident): c is the shape's, whichever face observes it, and a
+        face the pusher has just moved to has not seen enough yet."""
+        ctrl = self.controllers[self.contact.face]
+        if ctrl.estimator.confident:
+            self._c_seen = ctrl.model_now().c
+        c = getattr(self, "_c_seen", self.slider.c)
+        return self.slider if c == self.slider.c else self.slider.with_(c=c)
+
+    @property
+    def family_failures(self) -> dict:
+        """Failed family QPs, summed over the faces' controllers."""
+        out: dict = {}
+        for c in self.controllers.values():
+            for k, v in getattr(c, "family_failures", {}).items():
+                out[k] = out.get(k, 0) + v
+        return out
+
+    def report(self) -> dict:
+        """The active face's adaptation report (``AdaptiveController.report``), with ``faces``: each
+        adapting face's own, numbered from 1."""
+        if not all(hasattr(c, "report") for c in self.controllers.values()):
+            return {}
+        out = dict(self.controllers[self.contact.face].report())
+        out["faces"] = {str(k + 1): c.report() for k, c in self.controllers.items()}
+        return out
 
     def control(self, x0, Xs, Us):
         if self.contact.command is not None:
@@ -108,10 +141,14 @@ class FaceRoute:
 
     # -----------------------------------------------------------------
     def replan(self, t: float, x: np.ndarray, goals) -> FaceSchedule:
-        self.schedule = self.planner.plan(x, self.contact.face, goals)
+        return self.follow(t, x, self.planner.plan(x, self.contact.face, goals))
+
+    def follow(self, t: float, x: np.ndarray, schedule: FaceSchedule) -> FaceSchedule:
+        """Execute ``schedule`` (planned from x, with the pusher on the active face) from now."""
+        self.schedule = schedule
         self.i = -1
         self._next(t, x)
-        return self.schedule
+        return schedule
 
     @property
     def phase(self):
@@ -166,7 +203,7 @@ class FaceRoute:
                     self._next(t, x)
                     started = isinstance(self.phase, Push)
                 else:
-                    v = self.planner.settings.slide_speed
+                    v = self.planner.v_slide
                     self.contact.command = np.array([0.0, float(np.clip(rest / self.h, -v, v))])
             elif t >= self.phase_t0 + ph.duration - 1e-9:
                 x = np.array(x, float)
@@ -220,7 +257,23 @@ class RoutePlan(Plan):
                    h=h, t_end=float(schedule.total_time), goal_times=goal_times, segments=[], primitives=None,
                    plan_time_s=schedule.plan_time_s, headings=list(schedule.headings))
         plan.schedule = schedule
+        plan.pusher_radius = None
         return plan
+
+    def state_at(self, tau) -> np.ndarray:
+        return self.schedule.state_at(tau)
+
+    def pusher_clearance(self, obstacles, radius: float) -> tuple[float, float, int]:
+        """(smallest clearance m of the pusher disc to the obstacles over its moves round the
+        slider, the move's start time s, the obstacle index); (inf, 0, -1) without moves."""
+        best = (math.inf, 0.0, -1)
+        for t0, path in self.schedule.pusher_paths():
+            seg = np.vstack([a + np.linspace(0, 1, 20)[:, None] * (b - a) for a, b in zip(path[:-1], path[1:])])
+            for j, (ox, oy, r) in enumerate(obstacles):
+                c = float(np.min(np.hypot(seg[:, 0] - ox, seg[:, 1] - oy))) - r - radius
+                if c < best[0]:
+                    best = (c, t0, j)
+        return best
 
 
 def face_loop(scenario, make_controller, make_plant, model_params, plant_params, mpc, shape_of):

@@ -426,8 +426,12 @@ class MuJoCoPlant:
                                   "contact simulation; use step(), or plant.Plant.xdot for the model's")
 
     # ------------------------------------------------------------------- step
+    expect_separation = False  # set by the caller while it moves the pusher off the face on purpose
+
     def step(self, x, u, h: float, substeps: int = 10) -> StepResult:
-        """Advance over h seconds with u held (round(h / timestep) MuJoCo steps)."""
+        """Advance over h seconds with u held (round(h / timestep) MuJoCo steps).  Contact loss (no
+        contact for ``contact_loss_s``, a gap over ``gap_max``) ends the step with ``left_face``,
+        except while ``expect_separation`` is set."""
         x, u, h, _ = check_step(x, u, h, substeps)
         s, d, mj = self.settings, self.data, _mujoco
         if (not self._synced or self._x_meas is None
@@ -459,7 +463,8 @@ class MuJoCoPlant:
             i, fn = self._contact()
             if i is None:
                 modes["separate"] += 1
-                self._no_contact_s += dt
+                # a separation the caller commands (the pusher moving to a new contact, v_n = 0) is no loss
+                self._no_contact_s = 0.0 if self.expect_separation else self._no_contact_s + dt
             else:
                 self._no_contact_s = 0.0
                 force += self.contact_force()
@@ -467,7 +472,8 @@ class MuJoCoPlant:
                 modes["stick" if abs(v) <= s.stick_tol else ("slide_up" if v > 0 else "slide_down")] += 1
             xm = self.measure(theta_ref)
             theta_ref = xm[2]
-            if abs(xm[3]) > half_b or self._no_contact_s > s.contact_loss_s + 1e-12 or self.gap() > s.gap_max:
+            lost = self._no_contact_s > s.contact_loss_s + 1e-12 or (self.gap() > s.gap_max and not self.expect_separation)
+            if abs(xm[3]) > half_b or lost:
                 left = True
                 break
         self.last_mean_force = force / (k + 1)

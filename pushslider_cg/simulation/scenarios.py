@@ -204,9 +204,6 @@ class _GoalScenario(_ConfiguredStart):
         if self.planner == "faces":
             if self.reference != "path":
                 raise ValueError('scenario.planner = "faces" plans a path: it needs scenario.reference = "path"')
-            if self.obstacles:
-                raise ValueError('scenario.planner = "faces" does not avoid obstacles yet: use planner = "dubins" '
-                                 "with obstacles")
             self.face_settings = FacePlannerSettings(speed=self.velocity, turn_fraction=self.turn_fraction,
                                                      approach_length=self.approach_length)
         self.contact = FaceContact()  # the face the pusher is on (face_switching.py), shared with the wrappers
@@ -348,11 +345,20 @@ class _GoalScenario(_ConfiguredStart):
             x = x + self.delta()
             events.append(f"perturbation {list(self.perturbation)} at t = {t:.2f} s")
         if self.route is not None and not self.done():  # face plans: phase ends, relocations
+            before = self.route.i
             x, e, started = self.route.advance(t, x)
             if e:
                 events.append(e)
-            if started and self.route.start_off_plan(x):
+            missed = self._face_goal_missed(before, x)
+            if missed:
+                self._replan(t, x, missed)
+            elif started and self.route.start_off_plan(x):
                 self._replan(t, x, "off the next push's planned start")
+            elif started and self._model_now is not None and self._face_planner is not None:
+                c_plan, c_now = self._face_planner.slider.c, self._model_now().c
+                if abs(c_now / c_plan - 1.0) > MODEL_REPLAN_C:  # plan the pushes with the c seen now
+                    self._replan(t, x, f"the adapted c ({c_now * 1e3:.1f} mm) differs from the plan's "
+                                       f"({c_plan * 1e3:.1f} mm)")
             self.tracker = self.route.tracker
         self._last_x, self._last_t = np.array(x, float), t
         return x, ("; ".join(events) or None)
@@ -437,17 +443,49 @@ class _GoalScenario(_ConfiguredStart):
         self.tracker = self.route.tracker
         return Xs, Us
 
+    def _face_goal_missed(self, ended_before: int, x) -> str | None:
+        """Why to plan again when the phases that ended this tick (from ``ended_before``) include
+        the push that brings the slider to a goal it is not within the tolerances of: the route
+        goes on to the next goal otherwise, and a goal is only ever counted in order."""
+        sched = self.route.schedule
+        for j, gp in enumerate(sched.goal_phases):
+            goal = self._plan_first_goal + j
+            if ended_before <= gp < self.route.i and goal >= self.current and goal < len(self.goals) - 1:
+                pos, ang = self._goal_error(x, goal)
+                if not self._within(pos, ang):
+                    return (f"goal {goal + 1} missed at the end of its push ({pos * 1e3:.2f} mm"
+                            + ("" if ang is None else f", {ang:.2f} deg") + ")")
+        return None
+
     def _replan_faces(self, t, x) -> None:
         from ..dynamics.geometry import shape_of
 
-        if self._face_planner is None or self._face_planner.slider != self._slider:
-            self._face_planner = FacePlanner(shape_of(self._slider), self._slider, self._mpc, self.face_settings)
+        slider = self._slider if self._model_now is None else self._model_now()  # the adapted c, if any
+        if self._face_planner is None:
+            self._face_planner = FacePlanner(shape_of(slider), slider, self._mpc, self.face_settings)
             self.contact.psi = {f.index: f.psi for f in self._face_planner.shape.faces}
+        elif self._face_planner.slider != slider:
+            self._face_planner = self._face_planner.with_slider(slider)
         if self.route is None:
             self.route = FaceRoute(self._face_planner, self.contact, self._mpc.h, self._mpc.N)
-        sched = self.route.replan(t, x, self.goals[self.current:])
+        self.route.planner = self._face_planner
+        if not self.obstacles:
+            sched = self.route.replan(t, x, self.goals[self.current:])
+            self.tracker = self.route.tracker
+            return RoutePlan.of(sched, self._mpc.h)
+
+        def route_of(start, seq):  # the face planner's route as a Plan, for the detour search
+            p = RoutePlan.of(self._face_planner.plan(start, self.contact.face, seq), self._mpc.h)
+            p.pusher_radius = self.face_settings.pusher_radius
+            return p
+
+        plan = plan_clear_route(x, self.goals[self.current:], slider, self._mpc, self.face_settings, self.obstacles,
+                                self.margin, strict=self.plan is None, planner=route_of)  # in a run: never raises
+        sched = plan.schedule
+        sched.goal_phases = [gp for gp, real in zip(sched.goal_phases, plan.is_goal) if real]  # via points are not goals
+        self.route.follow(t, x, sched)
         self.tracker = self.route.tracker
-        return RoutePlan.of(sched, self._mpc.h)
+        return plan
 
     def _replan(self, t, x, why: str) -> None:
         remaining = self.goals[self.current:]
@@ -495,6 +533,7 @@ REFERENCES = ("path", "paper")
 # Control periods one planned nominal may hold (~100 MB of samples); the default targets plan
 # holds ~850 and its bound (plan_duration_bound) ~7,900
 MAX_PLAN_SAMPLES = 1_000_000
+MODEL_REPLAN_C = 0.03  # a face plan is made again at a push's start when the adapted c moved this much
 PLANNERS = ("dubins", "faces")  # planner.py (one face, at its centre) or faces.py (any face, switches)
 STALL_S = 0.6  # s without progress along the nominal that count as stalled
 # Replan when the plan's turns use more than this of the adapted model's motion cone (a corner-supported

@@ -28,6 +28,7 @@ class Tick:
     x_meas: np.ndarray | None = None  # what the controller saw, when disturbances are on
     u_cmd: np.ndarray | None = None  # what the controller commanded, when disturbances are on
     nominal_s: float = 0.0  # time to make this tick's nominal (tracking, and any replan)
+    face: int = 0  # the face the pusher is on (its index in the shape's faces; p_y is on it)
 
 
 # Why a run stopped: RunLog.stop_code (stable, for tables) and stop_reason (for people).
@@ -162,7 +163,8 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
         log.ticks.append(Tick(t, x.copy(), u.copy(), res.family or "fallback", step.mode, tick_s,
                               res.costs, res.fallback,
                               None if dist is None else np.array(x_meas, float),
-                              None if dist is None else u_cmd.copy(), nominal_s))
+                              None if dist is None else u_cmd.copy(), nominal_s,
+                              getattr(getattr(plant, "contact", None), "face", 0)))
         x = step.x
         if progress:
             progress(k + 1, n_ticks, t + h, x)
