@@ -44,7 +44,7 @@ import numpy as np
 
 from pathlib import Path
 
-from .mpc.families import family_set, schedule_label
+from .mpc.families import family_set, label, schedule_label
 from .dynamics.params import MPCSettings, SliderParams
 from .report.outputs import command_record
 from .simulation.scenarios import SCENARIOS
@@ -338,6 +338,10 @@ def format_table(res: dict, sets: list[str]) -> str:
             line += f"  | {(e['schedule'] or '-')[:18]:<18} {_fmt_gap(e['gap']):>7} {1e3 * e['solve_time_s']:8.2f}"
         out.append(line)
     out.append("")
+    # the run-length names of the table in words, as the figures name them (families.label)
+    names = sorted({n for r in rows for n in [r["miqp"]["schedule"]] + [r[k]["schedule"] for k in sets] if n})
+    if names:
+        out.append("schedules: " + "; ".join(f"{n} = {label(n)}" for n in names))
     ms = s["miqp_solve_s"]
     if ms["median"] is not None:
         out.append(f"MIQP solve time ({s['miqp_solver']}, non-trivial ticks): median {1e3 * ms['median']:.2f} ms, "

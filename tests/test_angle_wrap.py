@@ -116,10 +116,16 @@ def _run(name, plant=None, **kw):
     return s
 
 
+@pytest.fixture(scope="module")
+def line_from_zero():
+    """The line run from x0 = 0, once for both headings below (it was run once per heading)."""
+    return _run("line")
+
+
 @pytest.mark.parametrize("deg", [360.0, -720.0])
-def test_line_start_heading_full_turns(deg):
+def test_line_start_heading_full_turns(deg, line_from_zero):
     """`run --set 'scenario.x0=[0,0,360,0]'` is the default start: it succeeds like x0 = 0."""
-    s0 = _run("line")
+    s0 = line_from_zero
     s = _run("line", x0=(0.0, 0.0, deg, 0.0))
     assert s["success"], s["success_unmet"]
     assert abs(s["final_error"]["theta_deg"]) < 1.0

@@ -1,6 +1,7 @@
 """The package's layers (docs/architecture.md): every import, at module level or inside a function,
 runs from a higher layer to a lower one or within one folder, and no two folders import each other."""
 import ast
+import functools
 from pathlib import Path
 
 PKG = Path(__file__).resolve().parent.parent / "pushslider_cg"
@@ -30,8 +31,18 @@ def unit(path: Path) -> str:
 def imported_units(path: Path):
     """(line, unit) of every package module this file imports."""
     rel = path.relative_to(PKG)
-    package = list(rel.parts[:-1])
-    for node in ast.walk(ast.parse(path.read_text())):
+    return _imported_units(path.read_text(), tuple(rel.parts[:-1]))
+
+
+@functools.lru_cache(maxsize=None)
+def _imported_units(text: str, package: tuple) -> tuple:
+    # keyed on the file's text: each test still reads every file as it is now, but a text already
+    # parsed is not parsed again (three tests walked the whole package's ASTs, ~1.3 s each)
+    return tuple(_walk_imports(text, list(package)))
+
+
+def _walk_imports(text: str, package: list):
+    for node in ast.walk(ast.parse(text)):
         if isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package[: len(package) - (node.level - 1)]

@@ -238,3 +238,15 @@ def test_controller_counts_proven_ticks_and_settings_are_checked():
                        ({"gap_rel": 1.5}, "gap_rel")]:
         with pytest.raises(ValueError, match=match):
             MIQPSettings(**bad)
+
+
+def test_bounds_prune_the_tree():
+    """N = 6 unblocked (729 schedules), the universal engine from the paper's families: the
+    optimum is proven with a few dozen QPs at most (measured 8-10, 3-4 leaves): the bounds prune
+    the tree (test_module_mutants.py checks the rule node by node)."""
+    N = 6
+    s, fom, solver = _setup(N, (1,) * N, engine="universal")
+    for x0, Xs, Us in _states(3, 3, N, scale=1.5):
+        fom.prepare(x0, Xs, Us)
+        r = solver.solve(paper_families(N))
+        assert r.status == "optimal" and r.nodes < 60 and r.leaves < 30, (r.nodes, r.leaves)

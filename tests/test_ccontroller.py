@@ -45,10 +45,36 @@ def folder():
     return controller_codegen.ensure()
 
 
+class KeepingResults:
+    """A controller that keeps what it answered, tick by tick."""
+
+    def __init__(self, inner):
+        self.inner, self.settings, self.results = inner, inner.settings, []
+
+    def control(self, x0, Xs, Us):
+        self.results.append(self.inner.control(x0, Xs, Us))
+        return self.results[-1]
+
+
 @pytest.fixture(scope="module")
-def runs():
+def python_runs():
+    """One Python closed-loop run per scenario: {name: (settings, ticks, summary, family names, the
+    FOMController's result for each tick)}. The results are those of a fresh FOMController given these
+    ticks in order, which is what a replay of them computed again (bit for bit: ~1.5 s saved)."""
+    out = {}
+    for name in ("line", "targets"):
+        settings = MPCSettings(v_t_max=0.3) if name == "targets" else MPCSettings()  # closed_loop_ticks' own
+        keep = KeepingResults(FOMController(SliderParams(), settings))
+        st, ticks, summary = closed_loop_ticks(name, settings=settings, controller=keep)
+        assert len(keep.results) == len(ticks)
+        out[name] = (st, ticks, summary, list(keep.inner.families), keep.results)
+    return out
+
+
+@pytest.fixture(scope="module")
+def runs(python_runs):
     """The ticks of one Python closed-loop run per scenario: {name: (settings, ticks, summary)}."""
-    return {name: closed_loop_ticks(name) for name in ("line", "targets")}
+    return {name: r[:3] for name, r in python_runs.items()}
 
 
 @pytest.fixture(scope="module")
@@ -77,12 +103,6 @@ def parse_harness(text: str) -> list:
                     "cost": [float(v) for v in t[i + 1:i + 1 + nf]],
                     "status": [int(v) for v in t[i + 2 + nf:i + 2 + 2 * nf]]})
     return out
-
-
-def python_replay(settings, ticks):
-    ctrl = FOMController(settings=settings)
-    names = list(ctrl.families)
-    return names, [ctrl.control(*t) for t in ticks]
 
 
 def test_generated_folder_is_self_contained_and_ignored(folder):
@@ -115,15 +135,14 @@ def test_library_exports_one_prefix_and_allocates_nothing(folder):
     assert not re.search(r"\b(malloc|calloc|realloc|free)\b", undefined), undefined
 
 
-def test_harness_agrees_with_the_python_runtime_on_line_and_targets(runs, harness, tmp_path):
+def test_harness_agrees_with_the_python_runtime_on_line_and_targets(python_runs, harness, tmp_path):
     slider = SliderParams()
-    for name, (settings, ticks, summary) in runs.items():
+    for name, (settings, ticks, summary, names, want) in python_runs.items():
         assert summary["success"], (name, summary)
         path = write_ticks(tmp_path / f"{name}.ticks", ticks, slider, settings)
         proc = subprocess.run([str(harness), "replay", str(path)], capture_output=True, text=True, timeout=60)
         assert proc.returncode == 0, proc.stderr
         got = parse_harness(proc.stdout)
-        names, want = python_replay(settings, ticks)
         assert len(got) == len(want) == len(ticks) > 100
         worst = 0.0
         for k, (g, w) in enumerate(zip(got, want)):

@@ -156,6 +156,93 @@ def test_face_switch_beats_a_loop_for_a_sideways_shift():
     assert sched.total_time < 5.0
 
 
+@pytest.mark.parametrize("goals", [[[0.1645, -0.0603], [0.3551, -0.0392], [0.4359, 0.019]], DEFAULT_POSES])
+def test_a_plan_made_again_from_its_own_push_starts_has_no_empty_push(goals):
+    """A run plans again with the slider on its plan (a push's start, the adapted c moved): the
+    Dubins word's first arc is then ~0 long. Every push of every such plan is at least 0.1 mm
+    long (a turn of 0.1 deg or more) and every relocation leads to a push: an empty push's nominal never leaves its start, the
+    MPC holds v_n ~ 0 and a physics engine sees the contact lost (a MuJoCo sweep's failure)."""
+    from pushslider_cg.planning.faces import Relocate
+
+    sp = SliderParams()
+    planner = FacePlanner(shape_of(sp), sp, MPC)
+    first = planner.plan([0, 0, 0, 0], 0, goals)
+    starts = [(p.start, p.face) for p in first.phases if isinstance(p, Push)]
+    assert len(starts) >= 4
+    for c in (sp.c, 1.07 * sp.c):  # the same c, and c adapted by 7 %
+        again = planner.with_slider(SliderParams(c=c)) if c != sp.c else planner
+        for x, face in starts:
+            sched = again.plan(np.r_[x[:3], x[3]], face, goals)
+            ph = sched.phases
+            assert all(p.length >= 1e-4 for p in ph if isinstance(p, Push)), \
+                min(p.length for p in ph if isinstance(p, Push))
+            assert not any(isinstance(a, Relocate) and isinstance(b, Relocate) for a, b in zip(ph, ph[1:]))
+
+
+@pytest.mark.parametrize("start,goals", [
+    ([0.227, 0.0366, 0.3, 0.0], [[0.23, 0.04]]),  # 4.5 mm short of a point goal, beside it: a goal missed
+    ([0.2171, 0.0167, 0.5821, 0.0], [[0.2324, 0.0371], [0.2062, 0.2244], [0.304, 0.2211]]),  # a MuJoCo run's replan
+])
+def test_a_detour_first_leg_backs_off_and_the_route_stays_one_flow(start, goals):
+    """Near its next goal the run-in needs a loop (6.9 s instead of 15.6 s with c = 50 mm): the plan
+    backs off with a straight push first. Its pushes, integrated here (RK4 on the world-frame
+    twist, not the planner's closed-form flow), chain start to start and end on each goal."""
+    from pushslider_cg.planning.faces import Relocate
+
+    sp = SliderParams(c=0.05)
+    planner = FacePlanner(shape_of(sp), sp, MPC)
+    direct = planner.plan(start, 0, goals, back_off=False)
+    sched = planner.plan(start, 0, goals)
+    assert sched.total_time < 0.8 * direct.total_time, (sched.total_time, direct.total_time)
+    first_push = next(p for p in sched.phases if isinstance(p, Push))
+    assert first_push.kind == "S"
+    x = np.array(start[:3], float)
+    ends = []
+    for ph in sched.phases:
+        if isinstance(ph, Relocate):
+            ends.append(x.copy())
+            continue
+        assert np.allclose(ph.start[:2], x[:2], atol=1e-9) and abs(math.remainder(ph.start[2] - x[2], 2 * math.pi)) < 1e-9
+        V, n = ph.twist, 400
+        dt = ph.duration / n
+
+        def f(z):
+            c, s_ = math.cos(z[2]), math.sin(z[2])
+            return np.array([c * V[0] - s_ * V[1], s_ * V[0] + c * V[1], V[2]])
+        for _ in range(n):
+            k1 = f(x)
+            k2 = f(x + 0.5 * dt * k1)
+            k3 = f(x + 0.5 * dt * k2)
+            k4 = f(x + dt * k3)
+            x = x + dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        ends.append(x.copy())
+    from pushslider_cg.planning.planner import check_goals
+    for gp, g in zip(sched.goal_phases, check_goals(goals)):
+        assert math.hypot(ends[gp][0] - g.xy[0], ends[gp][1] - g.xy[1]) < 1e-6
+
+
+def test_an_adapted_c_never_plans_a_loop_back_to_a_goals_run_in(tmp_path):
+    """The paper's targets on the exact limit surface (the model keeps the ellipsoid): the adapted c
+    moves by more than 3 % while the slider starts a goal's straight run-in on its plan. Planning
+    again there (c does not change a straight push at the face's centre) gives a loop back to the
+    same run-in: measured 25.9 s and 5.8 rad of heading travelled, against 22.4 s and 2.5 rad."""
+    import csv
+    import json
+
+    from in_process import main_in_process
+
+    out = tmp_path / "r"
+    p = main_in_process("run", "--scenario", "targets", "--set", 'scenario.planner="faces"', "--set",
+                        'plant.limit_surface="exact"', "--no-plots", "--quiet", "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["success"], s["success_unmet"]
+    assert any("adapted c" in e["why"] for e in s["replan_events"])  # the case this is about happened
+    with open(out / "trajectory.csv", newline="") as f:
+        theta = [float(r["theta"]) for r in csv.DictReader(f)]
+    assert max(theta) - min(theta) < 4.0 and s["completion_time_s"] < 24.0, (max(theta) - min(theta), s)
+
+
 def test_closed_loop_sideways_shift_with_a_face_switch(tmp_path):
     import json
 
@@ -246,3 +333,45 @@ def test_default_poses_on_the_exact_limit_surface(tmp_path):
     s = _poses_run(tmp_path, 'plant.limit_surface="exact"')
     assert s["success"], s["success_unmet"]
     assert s["completion_time_s"] <= 40.0
+
+
+def test_the_plans_c_is_the_most_certain_estimate_whichever_face_is_pushed():
+    """Two faces' estimates of c, both confident and 13 % apart (a MuJoCo sweep's run): the plan's
+    c must not follow the active face, or each switch makes a plan that switches back (83 replans,
+    goal 1 never reached). The most certain estimate wins, then the configured c if none is sure."""
+    from types import SimpleNamespace
+
+    from pushslider_cg.simulation.face_switching import FaceContact, FaceController
+
+    def ctrl(c, std, confident=True):
+        est = SimpleNamespace(std=np.array([std, 1.0]), active=np.array([True, False]), confident=confident)
+        return SimpleNamespace(estimator=est, settings=MPC, model_now=lambda: SliderParams(c=c))
+
+    slider = SliderParams()
+    contact = FaceContact({0: 0.0, 1: math.pi / 2}, face=0)
+    fc = FaceController(contact, {0: ctrl(0.0394, 0.02), 1: ctrl(0.0345, 0.04)}, slider)
+    for face in (0, 1, 0):
+        contact.face = face
+        assert fc.model_now().c == pytest.approx(0.0394)
+    fc = FaceController(contact, {0: ctrl(0.0394, 0.02, False), 1: ctrl(0.0345, 0.04, False)}, slider)
+    assert fc.model_now().c == slider.c
+
+
+def test_a_last_goal_missed_at_rest_is_planned_again(tmp_path):
+    """A 5 mm sideways push just before the last push ends leaves the slider 3.6 mm off its
+    last pose, at rest: the FOM cannot push it sideways, so it would rest there to the end (a
+    sweep's run waited 90 s). After LAST_GOAL_SETTLE_S the route is planned again and reaches it."""
+    import json
+
+    from in_process import main_in_process
+
+    out = tmp_path / "r"
+    p = main_in_process("run", "--scenario", "poses", "--set", 'scenario.planner="faces"', "--set",
+                        "scenario.poses=[[0.1,0,0]]", "--set", "scenario.perturbation=[0,0.005,0,0]", "--set",
+                        "scenario.perturb_at_s=1.8", "--set", "scenario.duration=20", "--no-plots", "--quiet",
+                        "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["success"] and s["completion_time_s"] < 8.0, (s["success_unmet"], s["completion_time_s"])
+    why = [e["why"] for e in s["replan_events"]]
+    assert len(why) == 1 and why[0].startswith("goal 1 missed at rest after its push"), why

@@ -89,7 +89,9 @@ def test_wrench_vs_quadrature(V):
             v = np.array([V[0] - V[2] * y, V[1] + V[2] * x])
             f = -q * v / np.linalg.norm(v)
             return (f[0], f[1], x * f[1] - y * f[0])[i]
-        return dblquad(integrand, -a / 2, a / 2, -b / 2, b / 2, epsabs=1e-10, epsrel=1e-8)[0]
+        # epsabs 1e-7, epsrel 1e-5: the reference moves by < 2e-9 f_max from the 1e-10 / 1e-8 one, six
+        # orders below the 2e-3 f_max asserted, and the quadrature round the twist's centre takes half as long
+        return dblquad(integrand, -a / 2, a / 2, -b / 2, b / 2, epsabs=1e-7, epsrel=1e-5)[0]
 
     ref = np.array([comp(i) for i in range(3)])
     pts, pr = support_points(a, b, "uniform", 24, total=P.m * P.g)

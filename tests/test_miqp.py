@@ -275,6 +275,13 @@ def test_compare_command_writes_gaps(tmp_path, capsys):
     import json
 
     res = json.loads(out.read_text())["line"]
+    # every schedule the table names is spelled out in words, as the figures name it (families.label)
+    legend = next(ln for ln in printed.splitlines() if ln.startswith("schedules: "))
+    from pushslider_cg.mpc.families import label
+    for r in res["ticks"]:
+        for n in [r["miqp"]["schedule"], r["paper"]["schedule"], r["k3"]["schedule"]]:
+            if n:
+                assert f"{n} = {label(n)}" in legend
     s = res["summary"]
     assert s["sampled_ticks"] == len(res["ticks"]) == 5 and s["miqp_failures"] == 0
     assert s["trivial_ticks"] >= 1  # before the perturbation the slider is on its nominal

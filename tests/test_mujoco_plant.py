@@ -82,6 +82,9 @@ def test_pulling_away_loses_contact_within_the_step():
     assert r.left_face or r.modes.most_common(1)[0][0] == "separate"
     assert r.left_face
     assert r.modes["separate"] >= 5  # ~5 ms of no contact before it is declared lost
+    # the run's stop reason says why (not "|p_y| > b/2", which it is not: the pusher is behind the face)
+    assert abs(r.x[3]) < 0.5 * plant.params.b
+    assert "off the face (gap_max" in r.why_left or "no contact for" in r.why_left, r.why_left
 
 
 def test_a_large_tangential_velocity_runs_off_the_face():
@@ -89,6 +92,7 @@ def test_a_large_tangential_velocity_runs_off_the_face():
     x, modes, r = run(plant, np.zeros(4), [0.05, 0.3], 1.0)
     assert r.left_face
     assert abs(x[3]) > 0.5 * plant.params.b or modes["separate"] > 0
+    assert (r.why_left == "") == (abs(x[3]) > 0.5 * plant.params.b), r.why_left  # past the end: no other reason
     assert modes["slide_up"] > modes["stick"]  # p_y grew: sliding up, the model's sign
 
 

@@ -8,6 +8,7 @@ import sys
 import numpy as np
 import pytest
 
+from in_process import main_in_process
 from pushslider_cg import config as config_mod
 from pushslider_cg.mpc.fom import FOMController
 from pushslider_cg.simulation.plant import Plant
@@ -156,8 +157,9 @@ def test_sweep_reference_option_is_checked_before_any_run(tmp_path):
     p = subprocess.run([sys.executable, "-m", "pushslider_cg.sweep", "--scenario", "line", "--reference", "paper",
                         "--runs", "1", "--out", str(tmp_path / "s")], capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "--reference applies to the scenarios" in p.stderr and "Traceback" not in p.stderr
-    p = subprocess.run([sys.executable, "-m", "pushslider_cg.sweep", "--scenario", "targets", "--reference", "papr",
-                        "--runs", "1", "--out", str(tmp_path / "s")], capture_output=True, text=True, timeout=120)
+    # the second mistake through sweep.main in-process: the same message without another interpreter start
+    p = main_in_process("sweep", "--scenario", "targets", "--reference", "papr", "--runs", "1",
+                        "--out", str(tmp_path / "s"))
     assert p.returncode == 2 and "scenario.reference must be one of" in p.stderr, p.stderr
 
 

@@ -13,6 +13,7 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from in_process import main_in_process
 from pushslider_cg import config as config_mod
 from pushslider_cg.dynamics.params import MPCSettings, SliderParams
 
@@ -229,7 +230,12 @@ def test_compare_options_out_of_range(args, needle, capsys):
     (("pushslider_cg.bench_planner", "--seed", "-1"), "--seed must be >= 0"),
 ])
 def test_bench_options_out_of_range(args, needle):
-    _one_error_line(_cli(*args, timeout=120), needle)
+    # one real process per command (bench's is test_bench's and test_user_errors'); the other cases run
+    # main() in-process: the same message without an interpreter start (~0.6 s) each
+    if args[1] in ("--c-repeats", "--seed"):  # bench_c, bench_planner
+        _one_error_line(_cli(*args, timeout=120), needle)
+    else:
+        _one_error_line(main_in_process(args[0].removeprefix("pushslider_cg."), *args[1:], cwd=ROOT), needle)
 
 
 # ---- 9: one clearance rule for plans and runs -----------------------------------------------------

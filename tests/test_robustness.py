@@ -162,9 +162,12 @@ class OffTheFacePlant(Plant):
         self.calls += 1
         r = super().step(x, u, h, substeps)
         if self.calls == self.at:
-            r.x = r.x.copy()
-            r.x[3], r.left_face = 0.05, True
+            self.leave(r)
         return r
+
+    def leave(self, r):
+        r.x = r.x.copy()
+        r.x[3], r.left_face = 0.05, True
 
 
 class PushBackOnTheFace:
@@ -201,6 +204,20 @@ def test_a_step_that_leaves_the_face_on_the_last_tick_stops_the_run():
     assert s["stop_code"] == "left_face" and s["contact_lost"] and not s["success"]
     assert s["ticks"] == 10 and s["time_s"] == pytest.approx(10 * H) and log.final_state[3] == 0.05
     assert s["events"][-1] == {"t": round(10 * H, 4), "what": "contact left the face (|p_y| = 0.0500 m > b/2)"}
+
+
+class LostContactPlant(OffTheFacePlant):
+    """A plant double whose step number `at` loses the contact with p_y on the face, as a physics
+    engine does when the pusher falls behind (MuJoCoPlant's gap or no-contact time)."""
+
+    def leave(self, r):
+        r.left_face, r.why_left = True, "no contact for 0.21 s (contact_loss_s 0.2 s)"
+
+
+def test_a_lost_contact_on_the_face_is_stopped_with_the_plants_reason():
+    log, s = run_line(plant=LostContactPlant(at=7), duration=1.0)
+    assert s["stop_code"] == "left_face" and s["contact_lost"] and abs(log.final_state[3]) < 0.045
+    assert s["stop_reason"] == "contact left the face (no contact for 0.21 s (contact_loss_s 0.2 s))"
 
 
 def test_a_step_that_leaves_the_face_stops_the_run_even_if_a_push_puts_it_back():

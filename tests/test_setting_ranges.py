@@ -25,6 +25,7 @@ import pytest
 hypothesis = pytest.importorskip("hypothesis")
 from hypothesis import HealthCheck, given, settings, strategies as st  # noqa: E402
 
+from in_process import main_in_process  # noqa: E402
 from pushslider_cg import config  # noqa: E402
 from pushslider_cg.dynamics.ranges import Range  # noqa: E402
 from pushslider_cg.simulation.scenarios import MAX_PLAN_SAMPLES  # noqa: E402
@@ -84,7 +85,7 @@ def test_the_messages_keep_their_earlier_openings():
 def test_every_key_of_every_section_has_a_range_or_is_not_a_number():
     """The one table (config.setting_ranges) lists every numeric key a user can set."""
     not_numbers = {"run": {"scenario", "mode"}, "scenario": {"reference", "path", "planner", "targets", "poses",
-                                                              "obstacles"},
+                                                              "obstacles", "contact"},
                    "plant": {"engine", "limit_surface", "support", "shape", "vertices"}, "model": {"shape", "vertices"},
                    "mpc": {"solver", "osqp_polish", "osqp_scaling"}, "adapt": {"estimate_c", "estimate_mu_p"},
                    "miqp": {"blocks", "solver", "algorithm", "fom_cutoff", "polish", "formulation", "options"}}
@@ -258,8 +259,14 @@ def _run(out, *args):
                   "scenario.targets=[[9, 9], [-9, -9]]"], "more than the 1,000,000 periods a plan may hold",
                  marks=pytest.mark.slow),
 ])
-def test_the_command_refuses_them_in_one_line(args, needle, tmp_path):
-    p = _run(tmp_path / "out", *args)
+def test_the_command_refuses_them_in_one_line(args, needle, tmp_path, request):
+    # the default run's cases through run.main in-process (an interpreter start each was ~0.6 s): the
+    # message is the same; the slow cases (end to end) start a real process, and test_config checks for
+    # one case that `python -m` hands the 2 to the shell
+    if request.node.get_closest_marker("slow"):
+        p = _run(tmp_path / "out", *args)
+    else:
+        p = main_in_process("run", *args, "--no-plots", "--quiet", "--out", str(tmp_path / "out"))
     assert p.returncode == 2, (p.returncode, p.stderr[-2000:])
     assert p.stderr.count("\n") == 1 and p.stderr.startswith("error: ") and needle in p.stderr, p.stderr
     assert "Traceback" not in p.stderr and p.stdout == ""

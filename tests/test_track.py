@@ -7,8 +7,6 @@ samples (closure, width, curvature by finite differences); the reported deviatio
 distance computed here; the lag against a log shifted by a known time.
 """
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -22,6 +20,7 @@ from pushslider_cg.simulation.plant import Plant
 from pushslider_cg.simulation.simulate import RunLog, Tick, run_closed_loop, summarize
 
 from independent import stick_rk4 as _stick_rk4  # noqa: E402
+from in_process import main_in_process  # noqa: E402
 
 MPC = MPCSettings(v_t_max=0.3)
 
@@ -143,9 +142,9 @@ def test_bad_files_on_the_command_line(tmp_path):
     p = tmp_path / "w.csv"
     p.write_text("x,y,t\n0,0,0\n0.1,0,0\n")
     for path, needle in ((p, "t must increase strictly"), (tmp_path / "missing.csv", "not found")):
-        r = subprocess.run([sys.executable, "-m", "pushslider_cg.run", "--scenario", "track",
-                            "--set", 'scenario.reference="file"', "--set", f'scenario.path="{path}"',
-                            "--out", str(tmp_path / "o"), "--quiet"], capture_output=True, text=True, timeout=120)
+        # run.main in-process: the message of `python -m` without an interpreter start (~0.6 s) each
+        r = main_in_process("run", "--scenario", "track", "--set", 'scenario.reference="file"',
+                            "--set", f'scenario.path="{path}"', "--out", str(tmp_path / "o"), "--quiet")
         lines = r.stderr.strip().splitlines()
         assert r.returncode == 2 and len(lines) == 1 and needle in lines[0], r.stderr
 
@@ -160,6 +159,7 @@ def test_bad_files_on_the_command_line(tmp_path):
     ({"speed": 0.095}, "scenario.speed (0.095 m/s) must lie within"),
     ({"turn_fraction": 1.0}, "scenario.turn_fraction must lie in (0, 1)"),
     ({"tolerance": 0}, "scenario.tolerance must be positive"),
+    ({"contact": "edge"}, "unknown scenario.contact 'edge'"),
 ])
 def test_bad_track_settings(kw, needle):
     with pytest.raises(ValueError) as e:
@@ -214,6 +214,86 @@ def test_the_peers_eight_is_cut_at_its_four_tight_bends_and_tracked_within_the_i
     for d in devs:  # each stretch holds one of the curvature peaks of the reference
         i0, i1 = np.searchsorted(sc.ref.t, [d.t_start, d.t_end])
         assert 1 / kappa[i0:i1].max() < 0.07
+
+
+def _hybrid_rk45(x0, Us, h, slider):
+    """The symbolic hybrid model (CasADi's SX, not the compiled C the plan used) integrated by
+    scipy's adaptive RK45 with a tight tolerance, one period at a time."""
+    from scipy.integrate import solve_ivp
+
+    from independent import sx_functions
+
+    hyb = sx_functions()["pscg_hybrid"]
+    s = slider.vector()
+    xs = [np.array(x0, float)]
+    for k in range(Us.shape[1]):
+        u = Us[:, k]
+        r = solve_ivp(lambda t, x: np.asarray(hyb(x, u, s)[0]).ravel(), (0.0, h), xs[-1], rtol=1e-10, atol=1e-12)
+        xs.append(r.y[:, -1])
+    return np.array(xs).T
+
+
+def test_a_free_contact_follows_a_circle_that_the_centred_contact_cannot():
+    """c = 50 mm (MuJoCo's box on its corners): the centred push turns on 19 cm at the least, the
+    circle of 0.3 m has 15 cm; over 8 s the centred plan leaves it by more than 2 cm, the free contact's
+    plan (off the centre) stays within 0.5 mm. Its nominal is the hybrid model's motion (checked
+    with the symbolic model and an adaptive integrator) and keeps |p_y| within 0.9 p_y_max."""
+    slider = SliderParams(c=0.05)
+    ref = refs.analytic_reference("circle", 0.3, 0.05, 1).until(8.0)  # 0.4 m of it: the same bend, a shorter solve
+    centred = refs.feasible_plan(ref, slider, MPC, 0.95)
+    free = refs.feasible_plan(ref, slider, MPC, 0.95, contact="free")
+    assert centred.max_deviation_m > 0.02 and free.max_deviation_m < 0.0005, (centred.max_deviation_m,
+                                                                               free.max_deviation_m)
+    Xs, Us = free.plan.Xs, free.plan.Us
+    assert np.abs(Xs[3]).max() <= 0.9 * MPC.p_y_max + 1e-12 and np.abs(Xs[3]).min() > 0.002  # off the centre
+    K = free.deviation_m.size - 1
+    idx = np.linspace(0, K - 10, 3).astype(int)  # three stretches, each integrated from the plan's own state
+    for k in idx:
+        got = _hybrid_rk45(Xs[:, k], Us[:, k:k + 10], MPC.h, slider)
+        np.testing.assert_allclose(got, Xs[:, k:k + 11], atol=1e-6)
+    assert np.all(Us[0, :K] > 0) and np.abs(Us[1]).max() <= MPC.v_t_max + 1e-12
+
+
+@pytest.mark.slow
+def test_the_eight_with_a_free_contact_slides_to_the_other_side_and_stays_within_half_a_millimetre():
+    """The lemniscate's bends of 6.26 cm turn both ways: the plan moves the contact across the
+    face by sliding where the curvature changes sign, and stays within 0.5 mm of the reference
+    (the centred plan cuts the bends by 4 mm). Where p_y changes, the pusher's v_t lies outside
+    the motion cone (sliding), by the symbolic model's cone; where it sticks, inside."""
+    from independent import sx_functions
+
+    slider = SliderParams()
+    ref = refs.analytic_reference("eight", 0.3, 0.05, 1)
+    fr = refs.feasible_plan(ref, slider, MPC, 0.95, contact="free")
+    assert fr.max_deviation_m < 0.0005, fr.max_deviation_m
+    Xs, Us = fr.plan.Xs, fr.plan.Us
+    K = fr.deviation_m.size - 1
+    assert Xs[3, :K].max() > 0.002 and Xs[3, :K].min() < -0.002  # both sides of the centre
+    dyn = sx_functions()["pscg_dynamics"]
+    moved = np.abs(np.diff(Xs[3, :K + 1])) > 1e-6
+    assert 0 < moved.sum() < 0.3 * K
+    for k in range(K):
+        _, gamma = dyn(Xs[:, k], Us[:, k], slider.vector())
+        g_t, g_b = float(gamma[0]), float(gamma[1])
+        v_n, v_t = Us[:, k]
+        if moved[k]:
+            assert v_t > g_t * v_n - 1e-6 or v_t < g_b * v_n + 1e-6, k
+
+
+@pytest.mark.slow
+def test_a_free_contact_closes_the_loop_on_an_off_centre_circle(tmp_path):
+    """The plant and the model at c = 50 mm: the circle is tracked with the contact off the
+    centre, RMS below 1 mm after 2 s."""
+    import json
+
+    out = tmp_path / "r"
+    p = main_in_process("run", "--scenario", "track", "--set", 'scenario.reference="circle"', "--set",
+                        'scenario.contact="free"', "--set", "plant.c=0.05", "--set", "model.c=0.05", "--no-plots",
+                        "--quiet", "--out", str(out))
+    assert p.returncode == 0, p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["success"] and s["error_vs_reference"]["rms_m"] < 0.001, s["error_vs_reference"]
+    assert "the contact free: p_y from" in p.stderr
 
 
 def test_track_summary_fails_a_run_off_the_reference():

@@ -21,6 +21,7 @@ import pytest
 
 from pushslider_cg import config, run, user_input
 from pushslider_cg.report.progress import ProgressBar
+from in_process import main_in_process
 from pushslider_cg.simulation.simulate import tick_count
 
 REPO = Path(__file__).resolve().parent.parent
@@ -33,6 +34,9 @@ def cli(module: str, *args, cwd=None, code: str | None = None, timeout=120):
     return subprocess.run([*cmd, *args], capture_output=True, text=True, cwd=cwd or REPO, timeout=timeout)
 
 
+# The message checks run main_in_process (~0.6 s less each than an interpreter start, ~10 s in all);
+# every command keeps one through a real process: run (test_unknown_key_from_the_command_line_has_no_traceback),
+# sweep (test_sweep_out), compare (test_compare_json_...), bench (test_bench_json_...).
 def one_line_error(p, *needles):
     """Exit 2, one line 'error: ...' on stderr naming every needle, no traceback, nothing on stdout."""
     assert p.returncode == 2, (p.returncode, p.stdout, p.stderr)
@@ -55,15 +59,16 @@ def a_file(tmp_path):
 # output paths, checked before the run starts
 # ---------------------------------------------------------------------------------------------
 def test_run_out_that_cannot_be_created(tmp_path):
-    one_line_error(cli("run", "--out", "/proc/nope", "--quiet"), "--out", "'/proc/nope'", "cannot create the folder")
+    one_line_error(main_in_process("run", "--out", "/proc/nope", "--quiet"), "--out", "'/proc/nope'",
+                   "cannot create the folder")
 
 
 def test_run_out_that_is_a_file(a_file):
-    one_line_error(cli("run", "--out", str(a_file), "--quiet"), "--out", repr(str(a_file)), "existing file")
+    one_line_error(main_in_process("run", "--out", str(a_file), "--quiet"), "--out", repr(str(a_file)), "existing file")
 
 
 def test_run_out_under_a_file(a_file):
-    one_line_error(cli("run", "--out", str(a_file / "sub"), "--quiet"), "--out", "cannot create the folder")
+    one_line_error(main_in_process("run", "--out", str(a_file / "sub"), "--quiet"), "--out", "cannot create the folder")
 
 
 @pytest.mark.skipif(ROOT, reason="root may write into any folder")
@@ -94,14 +99,14 @@ def test_output_checks_in_process(tmp_path, a_file):
 def test_sweep_out(a_file):
     one_line_error(cli("sweep", "--runs", "1", "--workers", "1", "--out", "/proc/nope", "--quiet"),
                    "--out", "'/proc/nope'")
-    one_line_error(cli("sweep", "--runs", "1", "--workers", "1", "--out", str(a_file), "--quiet"),
+    one_line_error(main_in_process("sweep", "--runs", "1", "--workers", "1", "--out", str(a_file), "--quiet"),
                    "--out", "existing file")
 
 
 def test_compare_json_is_checked_before_anything_runs(tmp_path):
     t0 = time.perf_counter()
     one_line_error(cli("compare", "--json", "/proc/nope/gap.json", "--quiet"), "--json", "'/proc/nope/gap.json'")
-    one_line_error(cli("compare", "--json", str(tmp_path), "--quiet"), "--json", "is a folder")
+    one_line_error(main_in_process("compare", "--json", str(tmp_path), "--quiet"), "--json", "is a folder")
     assert time.perf_counter() - t0 < 30  # no closed loop, no Bonmin
 
 
@@ -116,23 +121,23 @@ def test_bench_json_is_checked_before_the_benchmark():
 # config paths
 # ---------------------------------------------------------------------------------------------
 def test_config_is_a_folder(tmp_path):
-    one_line_error(cli("run", "--config", str(tmp_path)), "--config", repr(str(tmp_path)), "is a folder")
+    one_line_error(main_in_process("run", "--config", str(tmp_path)), "--config", repr(str(tmp_path)), "is a folder")
 
 
 def test_config_is_binary(tmp_path):
     f = tmp_path / "model.bin"
     f.write_bytes(bytes(range(256)) * 4)
-    one_line_error(cli("run", "--config", str(f)), repr(str(f)), "not a text file")
+    one_line_error(main_in_process("run", "--config", str(f)), repr(str(f)), "not a text file")
 
 
 def test_config_is_not_utf8(tmp_path):
     f = tmp_path / "latin1.toml"
     f.write_bytes("[mpc]\n# r\xe9glage\nN = 20\n".encode("latin-1"))
-    one_line_error(cli("run", "--config", str(f)), repr(str(f)), "not UTF-8")
+    one_line_error(main_in_process("run", "--config", str(f)), repr(str(f)), "not UTF-8")
 
 
 def test_config_missing(tmp_path):
-    one_line_error(cli("run", "--config", str(tmp_path / "none.toml")), "not found", "none.toml")
+    one_line_error(main_in_process("run", "--config", str(tmp_path / "none.toml")), "not found", "none.toml")
 
 
 @pytest.mark.skipif(ROOT, reason="root reads unreadable files")
@@ -165,7 +170,8 @@ def test_config_unreadable(tmp_path, monkeypatch, capsys):
 def test_config_section_typo_names_the_file(tmp_path):
     f = tmp_path / "c.toml"
     f.write_text("[mcp]\nN = 20\n")
-    one_line_error(cli("run", "--config", str(f)), "unknown section 'mcp' (did you mean 'mpc'?)", repr(str(f)))
+    one_line_error(main_in_process("run", "--config", str(f)), "unknown section 'mcp' (did you mean 'mpc'?)",
+                   repr(str(f)))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -273,12 +279,13 @@ def test_python_api_messages_have_the_same_format():
 # the other commands' options
 # ---------------------------------------------------------------------------------------------
 def test_bench_unknown_solver_lists_the_valid_ones():
-    one_line_error(cli("bench", "--solvers", "foo,osq"), "unknown solvers 'foo', 'osq' (did you mean 'osqp'?)",
+    one_line_error(main_in_process("bench", "--solvers", "foo,osq"),
+                   "unknown solvers 'foo', 'osq' (did you mean 'osqp'?)",
                    "known solvers: osqp, osqp-adapt, osqp-tight, osqp-loose, osqp-raw, clarabel, c, miqp")
 
 
 def test_bench_help_shows_the_defaults():
-    p = cli("bench", "--help")
+    p = main_in_process("bench", "--help")
     assert p.returncode == 0 and "(default: line,targets)" in p.stdout and "(default: 35)" in p.stdout
 
 
@@ -335,7 +342,7 @@ def test_slow_tick_warning_text():
 
 def test_a_period_shorter_than_the_tick_warns_at_the_end(tmp_path):
     # h = 0.2 ms: no Python FOM tick is that fast (README: ~0.8 ms at best)
-    p = cli("run", "--set", "mpc.h=0.0002", "--set", "scenario.duration=0.01", "--no-plots", "--quiet",
+    p = main_in_process("run", "--set", "mpc.h=0.0002", "--set", "scenario.duration=0.01", "--no-plots", "--quiet",
             "--out", str(tmp_path / "o"))
     assert p.returncode == 0, p.stderr
     last = p.stderr.strip().splitlines()[-1]
@@ -348,7 +355,7 @@ def test_a_period_shorter_than_the_tick_warns_at_the_end(tmp_path):
 def test_a_run_whose_perturbation_never_happened_says_so(tmp_path):
     out = tmp_path / "short"
     # 1 s at 5 cm/s: the slider never reaches x = 0.075 m, where the perturbation would be
-    p = cli("run", "--set", "scenario.duration=1.0", "--no-plots", "--quiet", "--out", str(out))
+    p = main_in_process("run", "--set", "scenario.duration=1.0", "--no-plots", "--quiet", "--out", str(out))
     assert p.returncode == 0, p.stderr
     s = json.loads((out / "summary.json").read_text())
     assert s["perturbed_at_s"] is None and s["success"] is False
@@ -371,7 +378,7 @@ def test_tick_count_covers_the_duration():
 
 def test_rounded_duration_is_printed_as_simulated(tmp_path):
     out = tmp_path / "r"
-    p = cli("run", "--set", "scenario.duration=0.1", "--no-plots", "--quiet", "--out", str(out))
+    p = main_in_process("run", "--set", "scenario.duration=0.1", "--no-plots", "--quiet", "--out", str(out))
     assert p.returncode == 0, p.stderr
     s = json.loads((out / "summary.json").read_text())
     assert s["ticks"] == 4 and abs(s["time_s"] - 0.12) < 1e-12 and s["duration_s"] == 0.1
@@ -455,7 +462,7 @@ def test_progress_closes_where_an_early_run_stopped():
 
 
 def test_run_log_output_is_plain_lines(tmp_path):
-    p = cli("run", "--set", "scenario.duration=0.6", "--no-plots", "--out", str(tmp_path / "o"))
+    p = main_in_process("run", "--set", "scenario.duration=0.6", "--no-plots", "--out", str(tmp_path / "o"))
     assert p.returncode == 0 and "\r" not in p.stderr and "100.0%" in p.stderr, p.stderr
 
 

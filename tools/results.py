@@ -73,9 +73,11 @@ SECTIONS = [
             tier="quick", quick_commands=[Command(f"{RUN} --scenario targets --no-plots --quiet"),
                                           Command("python -m pushslider_cg.bench_planner --sets 20", out=False)]),
     Section("track-and-obstacles", "track and obstacles",
-            "A reference made feasible and tracked in time (the figure-eight, the circle), and two poses "
-            "through a field of three obstacles.",
+            "A reference made feasible and tracked in time (the figure-eight, with the contact at the face's "
+            "centre and free to move off it and slide; the circle), and two poses through a field of three "
+            "obstacles.",
             [Command(f"{RUN} --scenario track --no-plots --quiet"),
+             Command(f"{RUN} --scenario track --set scenario.contact='\"free\"' --no-plots --quiet"),
              Command(f"{RUN} --scenario track --set scenario.reference='\"circle\"' --no-plots --quiet"),
              Command(f"{RUN} {OBSTACLE_FIELD} --no-plots --quiet")]),
     Section("the-miqp", "the MIQP",
@@ -169,9 +171,10 @@ Bonmin, the mutants), `--only ID` one section; the others are kept as they were,
 dates. Times depend on the machine and its load.
 
 Generated pages of their own: [results/outside_the_model.md](results/outside_the_model.md)
-(closed loops on plants the controller was not derived from, `python tools/results_outside.py`)
-and [results/openloop.md](results/openloop.md) (the open-loop agreement of the three plants,
-`python tools/openloop_table.py`).
+(closed loops on plants the controller was not derived from, `python tools/results_outside.py`),
+[results/openloop.md](results/openloop.md) (the open-loop agreement of the three plants,
+`python tools/openloop_table.py`) and [results/faces.md](results/faces.md) (the face planner beside
+the Dubins planner, on the model, the exact limit surface and MuJoCo, `python tools/faces_results.py`).
 
 """
 

@@ -89,7 +89,8 @@ def sweep_block(d: Path) -> list[str]:
     plant = design.get("base_config", {}).get("plant", {})
     engine = plant.get("engine")
     engine += "" if engine == "mujoco" else f", limit surface {plant.get('limit_surface')}"
-    what = (f"{design.get('runs')} runs, seed {design.get('seed')}, plant engine {engine}, "
+    planner = design.get("base_config", {}).get("scenario", {}).get("planner", "dubins")
+    what = (f"{design.get('runs')} runs, seed {design.get('seed')}, {planner} planner, plant engine {engine}, "
             f"supports {design.get('supports')}, mu_p +-"
             f"{design.get('mu_p_mismatch')}, m +-{design.get('m_mismatch')}, perturbation {design.get('perturb_max')}")
     s = agg["success"]

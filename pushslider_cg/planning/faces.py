@@ -46,6 +46,13 @@ from ..dynamics.params import MPCSettings, SliderParams, check_finite, check_pos
 from .planner import WORDS, Plan, PlanningError, _dubins_words, _endpoint, _sample, check_goals, flow
 
 USABLE = 0.8  # fraction of a face's half width the controller may use (its p_y bound on that face)
+# A word's arc shorter than this (0.1 mm: under 0.2 deg of turn) is no push: its two slides would
+# cost 0.16 s, and its nominal never leaves the start (the MPC holds v_n ~ 0: MuJoCo lost the contact).
+MIN_PUSH_M = 1e-4
+# The straight first pushes tried when a route's first leg is a detour, m. One length: each costs one
+# route per face (5 routes in all); (0.04, 0.08) made routes 5-9 % shorter and plans twice as long.
+BACK_OFF_M = (0.05,)
+DETOUR_S = 3.0  # a first leg this much longer than twice the straight line's time is a detour, s
 LEVELS = ("R", "S", "L")  # contact offset levels of a face: +delta (turns right), 0, -delta (turns left)
 _LEVEL_INDEX = {k: i for i, k in enumerate(LEVELS)}
 
@@ -475,9 +482,58 @@ class FacePlanner:
         return path_length(path) / self.v_reloc
 
     # -----------------------------------------------------------------
-    def plan(self, start, face: int, goals) -> FaceSchedule:
+    def plan(self, start, face: int, goals, back_off: bool = True) -> FaceSchedule:
         """The minimum-time schedule from world state ``start`` [x, y, theta, p_y] with the pusher
-        on ``face`` through ``goals`` (Goal list, or [[x, y], ...] / [[x, y, theta_deg], ...])."""
+        on ``face`` through ``goals`` (Goal list, or [[x, y], ...] / [[x, y, theta_deg], ...]).
+
+        The route over the goals (``_route``); when its first leg is a detour (longer than
+        DETOUR_S plus twice the straight line's time: the slider near its next goal, or across
+        from it, where the straight run-in needs a loop), also every route that begins with a
+        straight push of BACK_OFF_M on any face, the switch at its end free: the fastest wins
+        (``back_off=False``: the route alone, for the obstacle search's many candidate routes)."""
+        t0 = time.perf_counter()
+        sched = self._route(start, face, goals)
+        if back_off and self._first_leg_is_detour(sched, start, goals):
+            sched = min([sched, *self._backed_off(start, face, goals)], key=lambda s: s.total_time)
+        sched.plan_time_s = time.perf_counter() - t0
+        return sched
+
+    def _first_leg_is_detour(self, sched: FaceSchedule, start, goals) -> bool:
+        g = check_goals(goals)[0]
+        t_first = float(sched.phase_times()[sched.goal_phases[0] + 1])
+        straight = math.hypot(g.xy[0] - start[0], g.xy[1] - start[1]) / self.settings.speed
+        return t_first > 2.0 * straight + DETOUR_S
+
+    def _backed_off(self, start, face: int, goals) -> list:
+        """The routes that begin with a straight push of each BACK_OFF_M on each face."""
+        start = np.asarray(start, float)
+        out = []
+        for m in self.motions:
+            p = float(m.p_y[1])  # the straight push: the face's centre
+            for L in BACK_OFF_M:
+                first = []
+                if (m.face, p) != (face, float(start[3])):
+                    kind = "slide" if m.face == face else "switch"
+                    path = None if kind == "slide" else relocation_path(
+                        self.shape, self.faces[face], float(start[3]), self.faces[m.face], p, self.settings, self.hull)
+                    first.append(Relocate(face, float(start[3]), m.face, p, self.relocation_time(face, start[3], m.face, p),
+                                          kind, path, start=start.copy()))
+                x0 = np.r_[start[:3], p]
+                first.append(Push(m.face, p, "S", L, L / m.speed[1], m.u[1], m.J[1], start=x0.copy()))
+                x1 = flow(x0[:, None], m.V[1][:, None], L / m.speed[1])[:, 0]
+                try:
+                    rest = self._route(x1, m.face, goals)
+                except PlanningError:
+                    continue
+                n = len(first)
+                rest.phases = first + rest.phases
+                rest.goal_phases = [gp + n for gp in rest.goal_phases]
+                rest.total_time += sum(ph.duration for ph in first)
+                out.append(rest)
+        return out
+
+    def _route(self, start, face: int, goals) -> FaceSchedule:
+        """The minimum-time schedule over the goals, switches at the start and the goals only."""
         t0 = time.perf_counter()
         st = self.settings
         start = np.asarray(start, float).reshape(-1)
@@ -591,7 +647,7 @@ class FacePlanner:
             miss = math.hypot(ex_ - ex, ey_ - ey) + abs(wrap(eth - a1)) * m.radius
             if not miss < 1e-6:
                 raise PlanningError(f"face leg {w} to goal {gi + 1} misses its end by {miss:.2e}")
-            segs = [(kind, L) for kind, L in zip(w, lengths) if L > 1e-9]
+            segs = [(kind, L) for kind, L in zip(w, lengths) if L > MIN_PUSH_M]
             if last and st.approach_length > 0:
                 segs.append(("S", st.approach_length))
             for kind, L in segs:

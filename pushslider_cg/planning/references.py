@@ -298,17 +298,21 @@ def _cone_rows(slider, k: float):
 
 
 def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=None, obstacles=(),
-                  margin: float = 0.0, rest_steps: int | None = None, max_iter: int = 400) -> FeasibleReference:
+                  margin: float = 0.0, rest_steps: int | None = None, max_iter: int = 400,
+                  contact: str = "centre") -> FeasibleReference:
     """The dynamically feasible nominal nearest the reference (see the module docstring).
 
     ref: the reference; slider, mpc: the controller's model and MPC settings (h, N, input
     bounds); turn_fraction: share of the motion cone the nominal may use (0 < k < 1);
     x0: start state [x, y, theta rad, p_y] (default: at the reference's start, heading
-    free); obstacles: list of (x, y, r) circles the footprint (plus ``margin``) must clear.
+    free); obstacles: list of (x, y, r) circles the footprint (plus ``margin``) must clear;
+    contact: "centre" (sticking at p_y = 0) or "free" (off the centre and sliding along the
+    face: ``free_contact.py``; turn_fraction does not apply to it).
     Raises planner.PlanningError when IPOPT finds no feasible nominal (the message says
     why, e.g. an obstacle on the start)."""
     import casadi as ca
 
+    from . import free_contact
     from .obstacles import cover_circles
     from .planner import Plan, PlannerSettings, PlanningError, _integrate, primitives
 
@@ -334,10 +338,20 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
         J += ca.sumsqr((X[2, :] - th_ref[None, :]) / math.radians(1.0)) * 0.1
     dU = (U[:, 1:] - U[:, :-1]) / 1e-3
     J += 1e-4 * ca.sumsqr(dU)
-    V = ca.mtimes(ca.DM(Jm), U)
-    g = [ca.vec(X[:, 1:] - _flow_sx(X[:, :-1], V, h)), ca.vec(cone(U))]
-    lbg = [np.zeros(3 * K), -np.inf * np.ones(2 * K)]
-    ubg = [np.zeros(3 * K), np.zeros(2 * K)]
+    free = contact == "free"
+    if free:  # the offset a state, changed by slips (free_contact.py)
+        P = ca.SX.sym("P", 1, K + 1)
+        S = ca.SX.sym("S", 2, K)
+        g, lbg, ubg, penalty, v_t = free_contact.rows(slider, X, P, U, S, h, _flow_sx)
+        J += penalty
+        g.append(ca.vec(v_t))  # the pusher's own v_t within its bound
+        lbg.append(np.full(K, -mpc.v_t_max))
+        ubg.append(np.full(K, mpc.v_t_max))
+    else:
+        V = ca.mtimes(ca.DM(Jm), U)
+        g = [ca.vec(X[:, 1:] - _flow_sx(X[:, :-1], V, h)), ca.vec(cone(U))]
+        lbg = [np.zeros(3 * K), -np.inf * np.ones(2 * K)]
+        ubg = [np.zeros(3 * K), np.zeros(2 * K)]
     if obstacles:
         cx, cy, cr = cover_circles(slider)
         for ox, oy, r in obstacles:
@@ -365,13 +379,24 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
     if x0 is not None:
         X_guess[:, 0] = x0[:3]
     U_guess = _guess_inputs(X_guess, prim, h, vmax)
-    nlp = {"x": ca.veccat(X, U), "f": J, "g": ca.vertcat(*g)}
+    variables = [X, U]
+    guess = [X_guess.ravel(order="F"), U_guess.ravel(order="F")]
+    lbx = [lbx_X.ravel(order="F"), lbx_U.ravel(order="F")]
+    ubx = [ubx_X.ravel(order="F"), ubx_U.ravel(order="F")]
+    if free:
+        p_max = free_contact.P_Y_USE * mpc.p_y_max
+        lbP, ubP = np.full(K + 1, -p_max), np.full(K + 1, p_max)
+        if x0 is not None:
+            lbP[0] = ubP[0] = float(np.clip(x0[3], -p_max, p_max))
+        variables += [P, S]
+        guess += [np.zeros(K + 1) if x0 is None else np.full(K + 1, lbP[0]), np.zeros(2 * K)]
+        lbx += [lbP, np.zeros(2 * K)]
+        ubx += [ubP, np.full(2 * K, mpc.v_t_max)]
+    nlp = {"x": ca.veccat(*variables), "f": J, "g": ca.vertcat(*g)}
     opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.max_iter": max_iter, "ipopt.tol": 1e-8,
             "ipopt.acceptable_tol": 1e-6, "ipopt.sb": "yes"}
     solver = ca.nlpsol("track_ref", "ipopt", nlp, opts)
-    res = solver(x0=np.concatenate([X_guess.ravel(order="F"), U_guess.ravel(order="F")]),
-                 lbx=np.concatenate([lbx_X.ravel(order="F"), lbx_U.ravel(order="F")]),
-                 ubx=np.concatenate([ubx_X.ravel(order="F"), ubx_U.ravel(order="F")]),
+    res = solver(x0=np.concatenate(guess), lbx=np.concatenate(lbx), ubx=np.concatenate(ubx),
                  lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
     stats = solver.stats()
     status = str(stats.get("return_status", ""))
@@ -382,13 +407,21 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
                             f"{stats.get('iter_count', '?')} iterations)")
     w = np.asarray(res["x"]).ravel()
     Xo = w[:3 * (K + 1)].reshape((3, K + 1), order="F")
-    Us = w[3 * (K + 1):].reshape((2, K), order="F")
+    Us = w[3 * (K + 1):3 * (K + 1) + 2 * K].reshape((2, K), order="F")
     Us[0] = np.clip(Us[0], lbx_U[0], ubx_U[0])  # IPOPT's interior point may sit 1e-9 outside
     Us[1] = np.clip(Us[1], lbx_U[1], ubx_U[1])
     n_rest = mpc.N + 1 if rest_steps is None else rest_steps
-    Us = np.hstack([Us, np.zeros((2, n_rest))])
-    start = np.array([Xo[0, 0], Xo[1, 0], Xo[2, 0], 0.0])
-    Xs = _integrate(start, prim.twist(Us), h)  # the exact flow: the nominal the MPC is given
+    if free:
+        Po = w[5 * K + 3:6 * K + 4]
+        So = np.clip(w[6 * K + 4:].reshape((2, K), order="F"), 0.0, mpc.v_t_max)
+        Us[1] = np.clip(Us[1] + So[0] - So[1], -mpc.v_t_max, mpc.v_t_max)  # the pusher's v_t
+        Us = np.hstack([Us, np.zeros((2, n_rest))])
+        start = np.array([Xo[0, 0], Xo[1, 0], Xo[2, 0], float(Po[0])])
+        Xs = free_contact.rollout(slider, start, Us, h)  # the hybrid model: the nominal the MPC is given
+    else:
+        Us = np.hstack([Us, np.zeros((2, n_rest))])
+        start = np.array([Xo[0, 0], Xo[1, 0], Xo[2, 0], 0.0])
+        Xs = _integrate(start, prim.twist(Us), h)  # the exact flow: the nominal the MPC is given
     t = h * np.arange(Xs.shape[1])
     plan = Plan(t=t, Xs=Xs, Us=Us, h=h, t_end=K * h, goal_times=[], segments=[], primitives=prim)
     plan.plan_time_s = time.perf_counter() - t0

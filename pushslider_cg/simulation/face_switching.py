@@ -84,13 +84,14 @@ class FaceController:
             self.model_now = self._model_now  # the scenario plans with the adapted c (adaptation.py)
 
     def _model_now(self):
-        """The world model with the latest confident estimate of c of any face's controller (the
-        configured c until one is confident): c is the shape's, whichever face observes it, and a
-        face the pusher has just moved to has not seen enough yet."""
-        ctrl = self.controllers[self.contact.face]
-        if ctrl.estimator.confident:
-            self._c_seen = ctrl.model_now().c
-        c = getattr(self, "_c_seen", self.slider.c)
+        """The world model with the most certain confident estimate of c over the faces'
+        controllers (the configured c until one is confident): c is the shape's, whichever face
+        observes it. Not the active face's: two faces' estimates can both be confident and differ
+        (a MuJoCo run: 34.5 and 39.4 mm), and a plan made with the active face's c that switches
+        to the other face is made again there with the other's, and back, every switch."""
+        sure = [(float(np.max(c.estimator.std[c.estimator.active])), k) for k, c in self.controllers.items()
+                if c.estimator.confident]
+        c = self.controllers[min(sure)[1]].model_now().c if sure else self.slider.c
         return self.slider if c == self.slider.c else self.slider.with_(c=c)
 
     @property

@@ -444,6 +444,7 @@ class MuJoCoPlant:
         force = np.zeros(3)
         half_b = 0.5 * self.params.b
         left = diverged = False
+        why = ""
         nbad0 = d.warning[mj.mjtWarning.mjWARN_BADQACC].number
         k = 0
         for k in range(n):
@@ -472,8 +473,12 @@ class MuJoCoPlant:
                 modes["stick" if abs(v) <= s.stick_tol else ("slide_up" if v > 0 else "slide_down")] += 1
             xm = self.measure(theta_ref)
             theta_ref = xm[2]
-            lost = self._no_contact_s > s.contact_loss_s + 1e-12 or (self.gap() > s.gap_max and not self.expect_separation)
-            if abs(xm[3]) > half_b or lost:
+            gap = self.gap()
+            if self._no_contact_s > s.contact_loss_s + 1e-12:
+                why = f"no contact for {self._no_contact_s:.2f} s (contact_loss_s {s.contact_loss_s:g} s)"
+            elif gap > s.gap_max and not self.expect_separation:
+                why = f"the pusher {gap * 1e3:.1f} mm off the face (gap_max {s.gap_max * 1e3:g} mm)"
+            if abs(xm[3]) > half_b or why:
                 left = True
                 break
         self.last_mean_force = force / (k + 1)
@@ -482,4 +487,4 @@ class MuJoCoPlant:
             self._synced = False
             return StepResult(xm, modes, left_face=False, diverged=True)
         self._x_meas = xm.copy()
-        return StepResult(xm, modes, left_face=left)
+        return StepResult(xm, modes, left_face=left, why_left=why)

@@ -85,12 +85,14 @@ class Plant(VectorFieldPlant):
 @dataclass
 class StepResult:
     """One ``Plant.step``: x the state at the end (4,), modes the count of each contact mode
-    over the RK4 sub-steps, left_face / diverged when the step stopped early."""
+    over the RK4 sub-steps, left_face / diverged when the step stopped early; why_left: what ended
+    the contact, in words, when it was not |p_y| past the face's end (an engine's lost contact)."""
 
     x: np.ndarray
     modes: Counter = field(default_factory=Counter)
     left_face: bool = False
     diverged: bool = False
+    why_left: str = ""
 
     @property
     def mode(self) -> str:

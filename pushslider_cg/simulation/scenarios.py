@@ -272,6 +272,7 @@ class _GoalScenario(_ConfiguredStart):
         self._last_goal_pos = None  # distance to the last goal at the previous tick
         self.deviations: list = []  # (t, position m, heading rad) from the nominal, each tick
         self.route = None  # FaceRoute of planner = "faces"
+        self._rest_missed_since = None  # when a face route ended at rest off its last goal
         if hasattr(self, "contact"):
             self.contact.face, self.contact.command = 0, None
 
@@ -349,12 +350,15 @@ class _GoalScenario(_ConfiguredStart):
             x, e, started = self.route.advance(t, x)
             if e:
                 events.append(e)
-            missed = self._face_goal_missed(before, x)
+            missed = self._face_goal_missed(before, x) or self._last_goal_missed_at_rest(t, x)
             if missed:
                 self._replan(t, x, missed)
             elif started and self.route.start_off_plan(x):
                 self._replan(t, x, "off the next push's planned start")
-            elif started and self._model_now is not None and self._face_planner is not None:
+            elif (started and self._model_now is not None and self._face_planner is not None
+                  and self.route.i not in self.route.schedule.goal_phases):
+                # not at a goal's run-in: a straight push at the face's centre, which c does not change,
+                # begun where the plan puts it, so a plan made now is a loop back to the same run-in
                 c_plan, c_now = self._face_planner.slider.c, self._model_now().c
                 if abs(c_now / c_plan - 1.0) > MODEL_REPLAN_C:  # plan the pushes with the c seen now
                     self._replan(t, x, f"the adapted c ({c_now * 1e3:.1f} mm) differs from the plan's "
@@ -457,6 +461,24 @@ class _GoalScenario(_ConfiguredStart):
                             + ("" if ang is None else f", {ang:.2f} deg") + ")")
         return None
 
+    def _last_goal_missed_at_rest(self, t, x) -> str | None:
+        """Why to plan again when the route's last push has ended off the last goal and the slider
+        has had LAST_GOAL_SETTLE_S to settle there: the FOM cannot push it back or sideways, so a
+        slider left a few mm short would rest there until the run's end (a sweep's run: 90 s)."""
+        if not (self.route.finished and self.current == len(self.goals) - 1):
+            self._rest_missed_since = None
+            return None
+        if self._rest_missed_since is None:
+            self._rest_missed_since = t
+        if t - self._rest_missed_since < LAST_GOAL_SETTLE_S - 1e-9:
+            return None
+        pos, ang = self._goal_error(x, self.current)
+        if self._within(pos, ang):  # inside the tolerances, not yet at rest: it counts when it is
+            return None
+        self._rest_missed_since = None
+        return (f"goal {self.current + 1} missed at rest after its push ({pos * 1e3:.2f} mm"
+                + ("" if ang is None else f", {ang:.2f} deg") + ")")
+
     def _replan_faces(self, t, x) -> None:
         from ..dynamics.geometry import shape_of
 
@@ -475,7 +497,8 @@ class _GoalScenario(_ConfiguredStart):
             return RoutePlan.of(sched, self._mpc.h)
 
         def route_of(start, seq):  # the face planner's route as a Plan, for the detour search
-            p = RoutePlan.of(self._face_planner.plan(start, self.contact.face, seq), self._mpc.h)
+            # back_off=False: the search tries many routes; a detour's back-off candidates would cost 9 plans each
+            p = RoutePlan.of(self._face_planner.plan(start, self.contact.face, seq, back_off=False), self._mpc.h)
             p.pusher_radius = self.face_settings.pusher_radius
             return p
 
@@ -533,6 +556,7 @@ REFERENCES = ("path", "paper")
 # Control periods one planned nominal may hold (~100 MB of samples); the default targets plan
 # holds ~850 and its bound (plan_duration_bound) ~7,900
 MAX_PLAN_SAMPLES = 1_000_000
+LAST_GOAL_SETTLE_S = 1.0  # a face route ended at rest off its last goal this long is planned again
 MODEL_REPLAN_C = 0.03  # a face plan is made again at a push's start when the adapted c moved this much
 PLANNERS = ("dubins", "faces")  # planner.py (one face, at its centre) or faces.py (any face, switches)
 STALL_S = 0.6  # s without progress along the nominal that count as stalled

@@ -87,9 +87,9 @@ def tick_count(duration: float, h: float) -> int:
     return max(1, int(math.ceil(n - 1e-9 * max(1.0, n))))
 
 
-def _left_face(log: "RunLog", x: np.ndarray, t: float) -> None:
+def _left_face(log: "RunLog", x: np.ndarray, t: float, why: str = "") -> None:
     log.contact_lost = True
-    log.stop("left_face", f"contact left the face (|p_y| = {abs(x[3]):.4f} m > b/2)", t)
+    log.stop("left_face", f"contact left the face ({why or f'|p_y| = {abs(x[3]):.4f} m > b/2'})", t)
 
 
 def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, progress=None,
@@ -172,7 +172,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
             log.stop("diverged", "state became non-finite", t + h)
             break
         if step.left_face:
-            _left_face(log, x, t + h)
+            _left_face(log, x, t + h, step.why_left)
             break
     log.final_state, log.final_t = x, (len(log.ticks)) * h
     if dist is not None:

@@ -28,6 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..planning import references as refs
+from ..planning.free_contact import CONTACTS
 from ..planning.obstacles import check_obstacles, check_start, clearance_summary, min_clearance
 from ..dynamics.params import check_finite, check_numbers
 from ..dynamics import ranges as rg
@@ -40,9 +41,22 @@ LAG_WINDOW_S = 3.0  # the time lag is searched within +- this of the clock
 # control periods of it (IPOPT takes ~1.6 ms per period: 12,000 are ~20 s before the run starts)
 MAX_PLAN_STEPS = 12_000
 TRACK_KEYS = ("reference", "size", "speed", "path", "laps", "duration", "tolerance", "turn_fraction", "x0",
-              "perturbation", "perturb_at_s", "obstacles", "margin")
+              "perturbation", "perturb_at_s", "obstacles", "margin", "contact")
 
 _PLANS: dict = {}  # (reference, slider, mpc, ...) -> FeasibleReference: plan once per process
+
+
+def _default_slider():
+    from ..dynamics.params import SliderParams
+
+    return SliderParams()
+
+
+def _sliding_share(plan, slider) -> float:
+    """Share of the nominal's pushing periods whose contact slides (p_y changes)."""
+    K = int(round(plan.t_end / plan.h))
+    dp = np.abs(np.diff(plan.Xs[3, :K + 1]))
+    return float(np.mean(dp > 1e-7)) if K else 0.0
 
 
 @dataclass(eq=False)
@@ -61,6 +75,7 @@ class TrackScenario:
     perturb_at_s: float = 0.0
     obstacles: tuple = ()
     margin: float = 0.0
+    contact: str = "centre"  # the nominal's contact: "centre" (p_y = 0, sticking) or "free" (planning/free_contact.py)
 
     # A reference of 1 cm to 10 m (its samples grow with size x laps: DENSE_PER_LAP per lap), at most
     # 100 laps; a speed down to 0.1 mm/s (how much of it is planned is bounded: MAX_PLAN_STEPS);
@@ -76,6 +91,7 @@ class TrackScenario:
 
         r = self.RANGES
         check_choice("scenario.reference", self.reference, refs.KINDS)
+        check_choice("scenario.contact", self.contact, CONTACTS)
         for key in ("speed", "laps", "tolerance"):
             setattr(self, key, r[key].check(f"scenario.{key}", getattr(self, key)))
         k = check_finite("scenario.turn_fraction", self.turn_fraction)
@@ -174,13 +190,13 @@ class TrackScenario:
         span = self.planned_span_s(mpc)
         key = (self.reference, None if self.size is None else str(self.size), self.speed, self.path, self.laps,
                self.turn_fraction, self.x0, self.obstacles, self.margin, slider, mpc.h, mpc.N, mpc.v_n_min,
-               mpc.v_n_max, mpc.v_t_max, span)
+               mpc.v_n_max, mpc.v_t_max, mpc.p_y_max, span, self.contact)
         if self.reference == "file":
             key += (self.ref.t.tobytes(), self.ref.xy.tobytes())
         if key not in _PLANS:
             x0 = None if self.x0 is None else self.initial_state_guess()
             _PLANS[key] = refs.feasible_plan(self.ref.until(span), slider, mpc, self.turn_fraction, x0,
-                                             self.obstacles, self.margin)
+                                             self.obstacles, self.margin, contact=self.contact)
             if len(_PLANS) > 16:
                 _PLANS.pop(next(iter(_PLANS)))
         self.feasible = _PLANS[key]
@@ -198,7 +214,10 @@ class TrackScenario:
         part = "" if span >= self.ref.duration else f" (planned: its first {span:.2f} s, what the run uses)"
         out = [f"track: {self.reference} reference, {self.ref.length:.3f} m in {self.ref.duration:.2f} s{part}; "
                f"feasible nominal in {fr.solve_s * 1e3:.0f} ms (IPOPT {fr.iterations} iterations), within "
-               f"{fr.max_deviation_m * 1e3:.2f} mm of the reference"]
+               f"{fr.max_deviation_m * 1e3:.2f} mm of the reference"
+               + ("" if self.contact == "centre" else
+                  f"; the contact free: p_y from {fr.plan.Xs[3].min() * 1e3:.1f} to {fr.plan.Xs[3].max() * 1e3:.1f} mm, "
+                  f"sliding {100 * _sliding_share(fr.plan, self._slider or _default_slider()):.0f} % of the time")]
         if fr.deviations:
             out.append(f"the reference is not feasible everywhere: the plan deviates from it by more than "
                        f"{refs.DEVIATION_REPORT_M * 1e3:g} mm on {len(fr.deviations)} stretch(es), at most "
