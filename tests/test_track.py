@@ -352,3 +352,31 @@ def test_file_heading_is_followed_where_feasible_and_reported_where_not(tmp_path
             assert hd.max() < 0.1 and fr.max_deviation_m < 5e-4  # (the stop falls between two samples)
         else:
             assert hd.max() > 5.0 or fr.max_deviation_m > 0.005
+
+
+def test_the_errors_figure_draws_the_plans_contact_only_when_it_leaves_the_centre():
+    """contact = "free": the p_y panel shows the plan's p_y in mm beside the run's (where the plan
+    slides); a centred plan adds nothing."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from types import SimpleNamespace
+
+    from pushslider_cg.planning.planner import Plan
+    from pushslider_cg.report.track_plots import draw_planned_contact
+
+    h, n = 0.03, 50
+    t = h * np.arange(n)
+    for p_y, drawn in ((np.linspace(0.001, -0.003, n), True), (np.zeros(n), False)):
+        Xs = np.vstack([0.05 * t, np.zeros(n), np.zeros(n), p_y])
+        plan = Plan(t=t, Xs=Xs, Us=np.zeros((2, n - 1)), h=h, t_end=t[-1], goal_times=[], segments=[],
+                    primitives=SimpleNamespace(twist=lambda U: np.zeros((3, U.shape[1]))))
+        fig, ax = plt.subplots()
+        run = SimpleNamespace(t=t[:-1:2] + 0.5 * h)  # mid-period: the plan's p_y is that period's
+        assert draw_planned_contact(ax, run, SimpleNamespace(plans=[(0.0, plan)])) is drawn
+        lines = [ln for ln in ax.get_lines() if ln.get_label() == "p_y of the plan"]
+        assert len(lines) == int(drawn)
+        if drawn:
+            np.testing.assert_allclose(lines[0].get_ydata(), 1e3 * p_y[:-1:2], atol=1e-9)
+        plt.close(fig)

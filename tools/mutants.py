@@ -104,7 +104,7 @@ MUTANTS = [
       "        th = math.atan2(ty - x[1], tx - x[0])\n        return th",
       "targets heading not unwrapped (raw atan2)", ["tests/test_targets_loop.py"]),
     M("sim_no_stop_after_step", "pushslider_cg/simulation/simulate.py",
-      "        if step.left_face:\n            _left_face(log, x, t + h)\n            break\n", "",
+      "        if step.left_face:\n            _left_face(log, x, t + h, step.why_left)\n            break\n", "",
       "no stop after a plant step that leaves the face", ["tests/test_robustness.py"]),
     M("model_cone_rows_swapped", "pushslider_cg/dynamics/model.py",
       '"slide_up": (2,), "slide_down": (3,)', '"slide_up": (3,), "slide_down": (2,)',

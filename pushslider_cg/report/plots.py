@@ -447,6 +447,11 @@ def _errors_figure(run: _Run, summary, scenario, slider: SliderParams):
         _plot_face_contact(axes[-2], run, slider, scenario)
     else:
         _plot_contact(axes[-2], run, slider, summary.get("p_y_max_m"))
+        if summary.get("scenario") == "track":
+            from .track_plots import draw_planned_contact
+
+            if draw_planned_contact(axes[-2], run, scenario):
+                _legend_right(axes[-2])
     _plot_inputs(axes[-1], run)
     for i, ax in enumerate(axes):
         _mark_events(ax, events, _t_end(run), label_axis=(i == 0))

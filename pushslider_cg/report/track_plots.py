@@ -78,3 +78,13 @@ def plot_track_errors(ax_d, ax_th, run, summary, scenario):
     ax_th.set_ylabel("heading error [deg]")
     for ax in (ax_d, ax_th):
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, framealpha=0.9)
+
+
+def draw_planned_contact(ax, run, scenario) -> bool:
+    """The plan's p_y (mm) on the contact axis, when it leaves the centre (``contact = "free"``):
+    where the plan slides the contact along the face, beside where the run's contact went."""
+    plan = scenario.plans[0][1] if getattr(scenario, "plans", None) else None
+    if plan is None or not np.any(np.abs(plan.Xs[3]) > 1e-9):
+        return False
+    ax.plot(run.t, 1e3 * plan.state_at(run.t)[3], color="tab:green", lw=1.0, label="p_y of the plan")
+    return True
