@@ -18,7 +18,12 @@ import os
 import sys
 from pathlib import Path
 
-from pushslider_cg.dynamics import codegen, native
+try:
+    from pushslider_cg.dynamics import codegen, native
+except ModuleNotFoundError as e:  # run by an interpreter without the package's dependencies
+    print(f"error: {e.name} is not installed for {sys.executable}: pip install -e . (in this checkout's venv), "
+          f"then run this script with that venv's python", file=sys.stderr)
+    sys.exit(2)
 
 CHECKOUT_GENERATED = Path(__file__).resolve().parent / "generated"
 

@@ -120,3 +120,21 @@ def test_missing_compiler_is_a_clear_error(tmp_path, monkeypatch):
     monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
     with pytest.raises(native.NativeBuildError, match="no C compiler"):
         native.ensure_library()
+
+
+def test_check_without_casadi_says_what_to_install_in_one_line():
+    """`python3 build_codegen.py --check` from an interpreter without the dependencies (a fresh
+    machine's python, not the venv's): one line naming casadi and the install, exit 2."""
+    block = ("import sys, runpy\n"
+             "class NoCasadi:\n"
+             "    def find_spec(self, name, path=None, target=None):\n"
+             "        if name == 'casadi' or name.startswith('casadi.'):\n"
+             "            raise ModuleNotFoundError(\"No module named 'casadi'\", name='casadi')\n"
+             "sys.meta_path.insert(0, NoCasadi())\n"
+             f"sys.argv = [{str(REPO / 'build_codegen.py')!r}, '--check']\n"
+             f"runpy.run_path({str(REPO / 'build_codegen.py')!r}, run_name='__main__')\n")
+    proc = subprocess.run([sys.executable, "-c", block], capture_output=True, text=True, cwd=REPO)
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: casadi is not installed") and "pip install" in lines[0]
+    assert "Traceback" not in proc.stderr and proc.stdout == ""
