@@ -67,6 +67,21 @@ def unknown_message(where: str, names, known, what: str = "key", context: str = 
             f"known {what}s: {', '.join(known) if known else '(none)'}")
 
 
+def check_finite(name: str, value) -> float:
+    """Return ``value`` as a float, or raise ValueError naming ``name``."""
+    import math
+
+    if isinstance(value, (bool, str, bytes)) or value is None:
+        raise ValueError(f"{name} must be a number, got {value!r}")
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if not math.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return v
+
+
 def check_known(where: str, d, known, what: str = "key", context: str = "", hints: dict | None = None) -> None:
     """ValueError (``unknown_message``) when ``d`` has names outside ``known``."""
     unknown = set(d) - set(known)

@@ -47,7 +47,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..user_input import did_you_mean
+from ..user_input import check_finite, did_you_mean
 
 if TYPE_CHECKING:  # the type only: params imports this module
     from .params import SliderParams
@@ -191,18 +191,7 @@ def parse_vertices(vertices) -> tuple:
     for i, p in enumerate(vertices):
         if isinstance(p, (str, bytes, dict)) or not hasattr(p, "__iter__") or len(list(p)) != 2:
             raise ValueError(f"vertices[{i}] must be a point [x, y], got {p!r}")
-        xy = []
-        for j, v in enumerate(p):
-            if isinstance(v, (bool, str, bytes)) or v is None:
-                raise ValueError(f"vertices[{i}][{j}] must be a number, got {v!r}")
-            try:
-                v = float(v)
-            except (TypeError, ValueError):
-                raise ValueError(f"vertices[{i}][{j}] must be a number, got {v!r}") from None
-            if not math.isfinite(v):
-                raise ValueError(f"vertices[{i}][{j}] must be finite, got {v!r}")
-            xy.append(v)
-        out.append(tuple(xy))
+        out.append(tuple(check_finite(f"vertices[{i}][{j}]", v) for j, v in enumerate(p)))
     if len(out) < 3:
         raise ValueError(f"vertices: a polygon needs at least 3 vertices, got {len(out)}")
     return tuple(out)

@@ -13,24 +13,11 @@ from typing import ClassVar
 
 import numpy as np
 
-from ..user_input import check_known, did_you_mean
+from ..user_input import check_finite, check_known, did_you_mean  # check_finite: exported here too
 from .ranges import Range, check_entries
 from . import geometry
 
 __all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "check_numbers", "mean_radius_rectangle", "check_positive", "check_finite"]
-
-
-def check_finite(name: str, value) -> float:
-    """Return ``value`` as a float, or raise ValueError naming ``name``."""
-    if isinstance(value, (bool, str, bytes)) or value is None:
-        raise ValueError(f"{name} must be a number, got {value!r}")
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number, got {value!r}") from None
-    if not math.isfinite(v):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    return v
 
 
 def check_vector(name: str, value, n: int) -> np.ndarray:

@@ -325,7 +325,6 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
                                                                   max(mpc.v_n_min, 1e-6), mpc.v_n_max)),
                                               turn_fraction=turn_fraction), mpc)
     Jm = _sticking_map(slider)
-    cone = _cone_rows(slider, turn_fraction).map(K)
     X = ca.SX.sym("X", 3, K + 1)
     U = ca.SX.sym("U", 2, K)
     # cost in millimetres: the distance to the reference samples, a small heading term when
@@ -349,6 +348,7 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
         ubg.append(np.full(K, mpc.v_t_max))
     else:
         V = ca.mtimes(ca.DM(Jm), U)
+        cone = _cone_rows(slider, turn_fraction).map(K)
         g = [ca.vec(X[:, 1:] - _flow_sx(X[:, :-1], V, h)), ca.vec(cone(U))]
         lbg = [np.zeros(3 * K), -np.inf * np.ones(2 * K)]
         ubg = [np.zeros(3 * K), np.zeros(2 * K)]

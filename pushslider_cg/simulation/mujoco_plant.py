@@ -473,10 +473,9 @@ class MuJoCoPlant:
                 modes["stick" if abs(v) <= s.stick_tol else ("slide_up" if v > 0 else "slide_down")] += 1
             xm = self.measure(theta_ref)
             theta_ref = xm[2]
-            gap = self.gap()
             if self._no_contact_s > s.contact_loss_s + 1e-12:
                 why = f"no contact for {self._no_contact_s:.2f} s (contact_loss_s {s.contact_loss_s:g} s)"
-            elif gap > s.gap_max and not self.expect_separation:
+            elif not self.expect_separation and (gap := self.gap()) > s.gap_max:
                 why = f"the pusher {gap * 1e3:.1f} mm off the face (gap_max {s.gap_max * 1e3:g} mm)"
             if abs(xm[3]) > half_b or why:
                 left = True

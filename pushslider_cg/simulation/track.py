@@ -46,13 +46,7 @@ TRACK_KEYS = ("reference", "size", "speed", "path", "laps", "duration", "toleran
 _PLANS: dict = {}  # (reference, slider, mpc, ...) -> FeasibleReference: plan once per process
 
 
-def _default_slider():
-    from ..dynamics.params import SliderParams
-
-    return SliderParams()
-
-
-def _sliding_share(plan, slider) -> float:
+def _sliding_share(plan) -> float:
     """Share of the nominal's pushing periods whose contact slides (p_y changes)."""
     K = int(round(plan.t_end / plan.h))
     dp = np.abs(np.diff(plan.Xs[3, :K + 1]))
@@ -217,7 +211,7 @@ class TrackScenario:
                f"{fr.max_deviation_m * 1e3:.2f} mm of the reference"
                + ("" if self.contact == "centre" else
                   f"; the contact free: p_y from {fr.plan.Xs[3].min() * 1e3:.1f} to {fr.plan.Xs[3].max() * 1e3:.1f} mm, "
-                  f"sliding {100 * _sliding_share(fr.plan, self._slider or _default_slider()):.0f} % of the time")]
+                  f"sliding {100 * _sliding_share(fr.plan):.0f} % of the time")]
         if fr.deviations:
             out.append(f"the reference is not feasible everywhere: the plan deviates from it by more than "
                        f"{refs.DEVIATION_REPORT_M * 1e3:g} mm on {len(fr.deviations)} stretch(es), at most "
