@@ -9,6 +9,7 @@ COMMANDS = (
     ("compare", "FOM against the exact MIQP (branch and bound, or Bonmin): the cost gap, closed loops"),
     ("bench", "time per control tick, part by part, per QP backend and for the C controller"),
     ("identify", "estimate c and mu_p (with 95 % intervals) from a trajectory CSV or probe pushes: a [model] TOML"),
+    ("pusht", "gym-pusht's Push-T from state: the face planner and FOM over seeded episodes (needs [pusht])"),
     ("build", "compile the model library (and --controller, --blocked-miqp: the C controllers) ahead of time"),
     ("control.ccontroller", "the generated C controller's tick against the Python one"),
 )

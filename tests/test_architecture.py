@@ -19,7 +19,8 @@ LAYERS = {
     "sweeps": 8,  # many closed loops
     # the commands, at the top
     "run": 9, "sweep": 9, "compare": 9, "bench": 9, "bench_c": 9, "bench_planner": 9, "build": 9,
-    "identify": 9, "__main__": 9, "__init__": 10,
+    "identify": 9, "__main__": 9, "pusht": 9,  # pusht: gym-pusht's Push-T, a command with its own modules
+    "__init__": 10,
 }
 
 

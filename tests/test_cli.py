@@ -59,7 +59,7 @@ def test_config_file_and_overrides(tmp_path):
     (["--set", "mpc.N=0"], "N (horizon) must be an integer >= 1, got 0"),
     (["--solver", "gurobi"], "'gurobi'"),
     (["--scenario", "circle"], "unknown scenario 'circle'"),
-    (["--set", "plant.mu_p=-0.3"], "plant.mu_p must be positive, got -0.3"),
+    (["--set", "plant.mu_p=-0.3"], "plant.mu_p must be >= 0 (0: a frictionless contact), got -0.3"),
     (["--set", "model.a=nan"], "model.a must be finite"),
     (["--set", "mpc.h=0"], "h must be positive, got 0"),
     (["--set", "mpc.v_n_min=0.2"], "v_n_min (0.2) must not exceed v_n_max"),

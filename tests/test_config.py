@@ -34,7 +34,7 @@ CASES = [
      "plant.substeps must be an integer >= 1, got 2.5"),
     ("wrong type: delay", ["disturbance.delay_ticks=1.5"], "[disturbance]\ndelay_ticks = 1.5\n",
      "disturbance.delay_ticks must be an integer >= 0, got 1.5"),
-    ("non-positive physical value", ["plant.mu_p=-0.3"], "[plant]\nmu_p = -0.3\n", "plant.mu_p must be positive, got -0.3"),
+    ("non-positive physical value", ["plant.mu_p=-0.3"], "[plant]\nmu_p = -0.3\n", "plant.mu_p must be >= 0 (0: a frictionless contact), got -0.3"),
     ("zero physical value", ["model.c=0"], "[model]\nc = 0\n", "model.c must be positive, got 0"),
     ("NaN physical value", ["model.a=nan"], "[model]\na = nan\n", "model.a must be finite, got nan"),
     ("non-positive speed", ["scenario.velocity=0"], "[scenario]\nvelocity = 0\n",
@@ -146,7 +146,8 @@ def test_disturbance_section_is_resolved_and_printed(capsys):
 
 # ---- the Python API: the same classes, the same messages --------------------------------
 @pytest.mark.parametrize("make,needle", [
-    (lambda: SliderParams(mu_p=0), "mu_p must be positive, got 0"),
+    (lambda: SliderParams(mu_p=-0.1), "mu_p must be >= 0 (0: a frictionless contact), got -0.1"),
+    (lambda: SliderParams(mu_g=0), "mu_g must be positive, got 0"),
     (lambda: SliderParams(b=float("nan")), "b must be finite, got nan"),
     (lambda: SliderParams(m="1"), "m must be a number, got '1'"),
     (lambda: SliderParams.from_dict({"mu": 1}), "unknown key 'mu' (did you mean 'mu_p'?)"),

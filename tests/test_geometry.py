@@ -361,3 +361,20 @@ def test_bad_shape_on_the_command_line_is_one_line_and_exit_2():
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and "plant.vertices: the polygon intersects itself" in lines[0], r.stderr
+
+
+def test_a_centre_other_than_the_centroid_moves_the_origin_and_the_faces():
+    """gym-pusht's T turns about (0, -1.5 units) of t_vertices' frame, not its area centroid:
+    the body origin goes there, faces are measured from it (the bar's outer edge 1.5 units
+    away, the stem's end 2.5), and the default is unchanged."""
+    from pushslider_cg.dynamics.geometry import t_vertices
+
+    u = 0.03
+    s = make_shape("T", scale=u, pusher_radius=0.015, centre=(0.0, -1.5 * u))
+    np.testing.assert_allclose(s.vertices, t_vertices(u) - [0.0, -1.5 * u], atol=1e-15)
+    np.testing.assert_allclose(s.offset, [0.0, 1.5 * u], atol=1e-15)
+    d = {round(math.degrees(f.psi)): f.distance for f in s.faces if f.half_width > 0}
+    assert d[-90] == pytest.approx(1.5 * u) and d[90] == pytest.approx(2.5 * u)
+    assert make_shape("T", scale=u).offset[1] == pytest.approx(9.5 / 7 * u)  # the centroid, as before
+    with pytest.raises(ValueError, match="centre must be a point"):
+        make_shape("T", centre=(0.0,))

@@ -35,6 +35,9 @@ def test_defaults_are_table_1():
 @pytest.mark.parametrize("name", FIELDS)
 @pytest.mark.parametrize("value", BAD_VALUES, ids=BAD_IDS)
 def test_field_rejects_invalid(name, value):
+    if name == "mu_p" and value == 0:
+        assert SliderParams(mu_p=value).mu_p == 0.0  # the frictionless contact (test_frictionless.py)
+        return
     with pytest.raises(ValueError) as exc:
         SliderParams(**{name: value})
     assert _names_field(str(exc.value), name), str(exc.value)

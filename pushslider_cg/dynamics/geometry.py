@@ -347,11 +347,19 @@ def _named_vertices(kind: str, a: float, b: float) -> np.ndarray:
 
 
 def make_shape(kind: str = "rectangle", a: float = 0.09, b: float = 0.09, scale: float = 0.025,
-               vertices=None, pusher_radius: float = DEFAULT_PUSHER_RADIUS) -> Shape:
+               vertices=None, pusher_radius: float = DEFAULT_PUSHER_RADIUS, centre=None) -> Shape:
     """A validated Shape.  kind "rectangle" (a along x, b along y), "triangle" (equilateral,
     side a), "hexagon" (regular, flat-to-flat width a), "T" (``t_vertices(scale)``) or
     "polygon" (``vertices`` [[x, y], ...] in metres, any simple polygon, either orientation;
-    ``vertices`` alone implies "polygon").  ValueError with one sentence naming the key."""
+    ``vertices`` alone implies "polygon").  ValueError with one sentence naming the key.
+
+    ``centre`` [x, y] (m, in the frame the shape is given in: ``t_vertices``' for the T, the
+    vertices' own for a polygon, the centred frame for the named shapes): the centre of friction
+    when the support pressure is not uniform, so that it is not the area centroid (gym-pusht's T
+    turns about the mean of its two rectangles' centres, 1.5 units from the bar's edge: the
+    pusht adapter).  The body origin is put there, the faces are measured from it, and ``c`` is
+    the mean distance from it over the area (give the limit surface's own c with SliderParams'
+    ``c`` when the pressure is not uniform)."""
     if vertices is not None and kind == "rectangle":
         kind = "polygon"
     if kind not in SHAPES:
@@ -361,19 +369,30 @@ def make_shape(kind: str = "rectangle", a: float = 0.09, b: float = 0.09, scale:
     if kind != "polygon" and vertices is not None:
         raise ValueError(f'vertices: give vertices only with shape = "polygon" (or no shape), not {kind!r}')
     radius = 0.0 if pusher_radius == 0 else _positive("pusher_radius", pusher_radius)  # 0: every edge
+    if centre is not None:
+        centre = tuple(check_finite(f"centre[{i}]", v) for i, v in enumerate(_pair("centre", centre)))
     key = (kind, _positive("a", a), _positive("b", b), _positive("scale", scale),
-           parse_vertices(vertices) if vertices is not None else None, radius)
+           parse_vertices(vertices) if vertices is not None else None, radius, centre)
     return _shape(*key)
 
 
+def _pair(name: str, value) -> list:
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__") or len(list(value)) != 2:
+        raise ValueError(f"{name} must be a point [x, y], got {value!r}")
+    return list(value)
+
+
 @lru_cache(maxsize=256)
-def _shape(kind: str, a: float, b: float, scale: float, vertices, pusher_radius: float) -> Shape:
+def _shape(kind: str, a: float, b: float, scale: float, vertices, pusher_radius: float, centre=None) -> Shape:
     if kind in ("rectangle", "triangle", "hexagon"):
         V, offset = _named_vertices(kind, a, b), np.zeros(2)
     else:
         given = t_vertices(scale) if kind == "T" else _checked_polygon(vertices)
         offset = -polygon_centroid(given)
         V = given + offset
+    if centre is not None:  # a centre of friction other than the area centroid (make_shape)
+        shift = np.asarray(centre, float) + (offset if kind not in ("rectangle", "triangle", "hexagon") else 0.0)
+        V, offset = V - shift, offset - shift
     V.setflags(write=False)
     offset.setflags(write=False)
     return Shape(kind, V, offset, _faces(V, pusher_radius), polygon_c(V), _signed_area(V))

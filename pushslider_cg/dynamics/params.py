@@ -17,7 +17,7 @@ from ..user_input import check_finite, check_known, did_you_mean  # check_finite
 from .ranges import Range, check_entries
 from . import geometry
 
-__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "check_numbers", "mean_radius_rectangle", "check_positive", "check_finite"]
+__all__ = ["SliderParams", "MPCSettings", "SOLVERS", "SLIDER_KEYS", "check_vector", "check_numbers", "mean_radius_rectangle", "check_positive", "check_non_negative", "check_finite"]
 
 
 def check_vector(name: str, value, n: int) -> np.ndarray:
@@ -49,6 +49,18 @@ def check_positive(name: str, value) -> float:
     if v <= 0.0:
         raise ValueError(f"{name} must be positive, got {value!r}")
     return v
+
+
+def check_non_negative(name: str, value, zero_means: str = "") -> float:
+    v = check_finite(name, value)
+    if v < 0.0:
+        raise ValueError(f"{name} must be >= 0{zero_means}, got {value!r}")
+    return v
+
+
+# mu_p = 0 is a frictionless contact: the motion cone collapses to the line of the normal force,
+# the contact slides whenever the pusher moves along the face otherwise (model.py, exact there)
+FRICTIONLESS = " (0: a frictionless contact)"
 
 
 def settings_from_dict(cls, d: dict | None, where: str):
@@ -92,7 +104,8 @@ class SliderParams:
     ``SliderParams(mu_p=0.3, mu_g=0.35, m=1.05, a=0.09, b=0.09, g=9.81, c=None)``, the
     keys of the ``[plant]`` / ``[model]`` TOML sections:
 
-    * mu_p: pusher-slider friction coefficient [-];
+    * mu_p: pusher-slider friction coefficient [-], >= 0 (0: frictionless, the motion cone
+      collapses to the normal force's line and sticking needs v_t = gamma v_n exactly);
     * mu_g: slider-table friction coefficient [-];
     * m: mass [kg];
     * a: length along the pushing direction [m] (the pushed face is at p_x = -a/2);
@@ -113,7 +126,7 @@ class SliderParams:
 
     ``c_override=`` is the former name of ``c=`` and still accepted; the attribute
     ``c_override`` is the override (None when c is computed), the property ``c`` the value
-    in force.  Every value is checked: ValueError naming the field on a non-positive,
+    in force.  Every value is checked: ValueError naming the field on a non-positive (mu_p: negative),
     non-finite or non-numeric one.  Frozen (hashable): change with ``with_(mu_p=0.2)``.
     """
 
@@ -140,7 +153,8 @@ class SliderParams:
         self.__post_init__()
 
     def __post_init__(self):
-        for name in ("mu_p", "mu_g", "m", "a", "b", "g", "scale"):
+        object.__setattr__(self, "mu_p", check_non_negative("mu_p", self.mu_p, FRICTIONLESS))
+        for name in ("mu_g", "m", "a", "b", "g", "scale"):
             object.__setattr__(self, name, check_positive(name, getattr(self, name)))
         if self.c_override is not None:
             object.__setattr__(self, "c_override", check_positive("c", self.c_override))
