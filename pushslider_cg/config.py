@@ -23,7 +23,7 @@ from __future__ import annotations
 import json
 import math
 import sys
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 
 from .mpc.adaptation import AdaptSettings
@@ -114,7 +114,16 @@ class RunConfig:
 
             ms = MIQPSettings.from_dict(self.miqp)
             ms.block_lengths(ms.N or mpc.N)  # miqp.blocks against the horizon the MIQP gets
+        if model.mu_p == 0.0 and (getattr(sc, "planner", None) == "dubins" or self.scenario_name == "track"):
+            # a frictionless contact pushes only along the face's normal: no sticking turn to plan with
+            raise ValueError(f"model.mu_p = 0 (a frictionless contact) has no sticking turn at the face's centre for "
+                             f"the {self.scenario_name} scenario's plan" + (
+                                 ': use --set scenario.planner="faces" (it turns by pushing off the centre)'
+                                 if self.scenario_name != "track" else ""))
         _check_consistent(sc, plant, model, mpc, self.disturbance_settings())
+        if model.mu_p == 0.0 and self.mode == "fom" and self.adapt_settings().estimate_mu_p:
+            raise ValueError("adapt.estimate_mu_p = true needs model.mu_p > 0 (0: a frictionless contact, whose "
+                             "mu_p no push can raise): --set adapt.estimate_mu_p=false")
         if getattr(sc, "planner", None) == "faces":
             _check_faces(self, plant, model)
         if getattr(sc, "obstacles", ()) and model.shape != "rectangle":
@@ -143,10 +152,15 @@ class RunConfig:
         return resolved_to_toml(self.resolved())
 
 
-def make_controller(cfg: RunConfig, slider: SliderParams | None = None, settings: MPCSettings | None = None):
-    """The controller the configuration names: the FOM (with the online estimate of c unless
-    [adapt] c = false) or the MIQP; ``slider`` / ``settings`` replace the configuration's model
-    and MPC settings (one face's, in a face-switching run)."""
+def make_controller(cfg: RunConfig, slider: SliderParams | None = None, settings: MPCSettings | None = None,
+                    face_switching: bool = False):
+    """The controller the configuration names: the FOM (with the online estimates of c and of the
+    model's error per push unless [adapt] says otherwise) or the MIQP; ``slider`` / ``settings``
+    replace the configuration's model and MPC settings (one face's, in a face-switching run).
+
+    ``face_switching``: a face's controller in a face-switching run, whose error per push is not
+    estimated: its pushes are short, start at a face's end at the cone's limit, and predicted with
+    the estimate the MuJoCo sweep lost the contact on 8 of its first 40 runs (none without)."""
     slider = slider or cfg.model_params()
     settings = settings or cfg.mpc_settings()
     if cfg.mode == "fom":
@@ -154,6 +168,8 @@ def make_controller(cfg: RunConfig, slider: SliderParams | None = None, settings
 
         fom = FOMController(slider, settings)
         adapt = cfg.adapt_settings()
+        if face_switching:
+            adapt = replace(adapt, estimate_rate=False)
         if not adapt.active:
             return fom
         from .mpc.adaptation import AdaptiveController
@@ -195,7 +211,7 @@ def face_switching(cfg: RunConfig, scenario, controller, plant):
     from .simulation.plants import make_plant
 
     ps = cfg.plant_settings()
-    return face_loop(scenario, lambda s, m: make_controller(cfg, s, m), lambda p: make_plant(p, ps),
+    return face_loop(scenario, lambda s, m: make_controller(cfg, s, m, face_switching=True), lambda p: make_plant(p, ps),
                      cfg.model_params(), cfg.plant_params(), controller.settings, shape_of)
 
 

@@ -163,9 +163,19 @@ def format_summary(s: dict) -> str:
                                             f"the tick" if pm.get("median") is not None else "")))
     if s.get("adapt"):
         ad = s["adapt"]
-        rows.append(("c estimate", f"model {ad['c_model_m'] * 1e3:.1f} mm, final {ad['c_final_m'] * 1e3:.1f} mm "
-                                   f"(range {ad['c_min_m'] * 1e3:.1f}-{ad['c_max_m'] * 1e3:.1f} mm, "
-                                   f"{ad['samples']} samples)"))
+        if ad.get("estimate_c", True):
+            rows.append(("c estimate", f"model {ad['c_model_m'] * 1e3:.1f} mm, final {ad['c_final_m'] * 1e3:.1f} mm "
+                                       f"(range {ad['c_min_m'] * 1e3:.1f}-{ad['c_max_m'] * 1e3:.1f} mm, "
+                                       f"{ad['samples']} samples)"))
+        if ad.get("push_error_final") is not None:
+            D = ad["push_error_final"]  # rows along, across, turn; columns per v_n, v_t, v_n p_y
+            def signed(v):  # no "-0.0"
+                return f"{round(v, 1) + 0.0:+.1f}"
+
+            rows.append(("model error", f"estimated per m pushed at the end: turn {signed(math.degrees(D[2][1]))} deg and "
+                                        f"across {signed(D[1][1] * 1e3)} mm along the face, turn "
+                                        f"{signed(math.degrees(D[2][0]))} deg into it ({ad['push_error_samples']} samples; "
+                                        f"the MPC predicts with it)"))
     rows += [("families", ", ".join(f"{k} {v}" for k, v in s["family_counts"].items())),
              ("plant modes", ", ".join(f"{k} {v}" for k, v in s["plant_mode_counts"].items())),
              ("fallbacks", s["fallbacks"])]

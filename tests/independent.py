@@ -100,8 +100,12 @@ def curved_nominal(rng, N: int, h: float, slider: SliderParams | None = None, sl
     return Xs, Us, modes
 
 
-def family_qp(schedule, x0, Xs, Us, settings: MPCSettings, slider: SliderParams | None = None):
-    """(P, A, l, u) of one schedule's QP, dense, in qp.py's documented variable and row order."""
+def family_qp(schedule, x0, Xs, Us, settings: MPCSettings, slider: SliderParams | None = None, disturbance=None):
+    """(P, A, l, u) of one schedule's QP, dense, in qp.py's documented variable and row order.
+
+    Step 0 is linearised at the measured state, steps n >= 1 at the nominal with the measured
+    contact offset carried along (p_y* + x0[3] - Xs[3, 0]); ``disturbance`` D (3 x 3, the model's
+    error per push) adds R(theta) D [v_n, v_t, v_n p_y] to every mode's rate."""
     s = (slider or SliderParams()).vector()
     N, h, eps = settings.N, settings.h, settings.epsilon
     nz = 6 * N
@@ -116,8 +120,20 @@ def family_qp(schedule, x0, Xs, Us, settings: MPCSettings, slider: SliderParams 
     xbar0 = np.asarray(x0, float) - Xs[:, 0]
     for n, mode in enumerate(schedule):
         mode = mode if isinstance(mode, str) else MODE_NAMES[mode]
-        at = x0 if n == 0 else Xs[:, n]  # step 0 at the measured state
+        delta = np.zeros(4)  # the linearisation point minus the nominal
+        if n >= 1:
+            delta[3] = x0[3] - Xs[3, 0]
+        at = x0 if n == 0 else Xs[:, n] + delta  # step 0 at the measured state
         A, B, f, r, Ex, Du = linearize(at, Us[:, n], s, eps)[mode]
+        f, r = f - A @ delta, r - Ex @ delta  # about the nominal: f(at) + A (x_bar - delta)
+        if disturbance is not None:  # + R(theta) D [v_n, v_t, v_n p_y] at the point, linear in u
+            th, py = at[2], at[3]
+            D = np.asarray(disturbance, float)
+            Rot = np.array([[np.cos(th), -np.sin(th), 0.0], [np.sin(th), np.cos(th), 0.0], [0.0, 0.0, 1.0],
+                            [0.0, 0.0, 0.0]])
+            G = Rot @ D @ np.array([[1.0, 0.0], [0.0, 1.0], [py, 0.0]])  # d error / d u (4 x 2)
+            f = f + G @ Us[:, n]
+            B = B + G
         rows = np.zeros((4, nz))
         rows[:, ix(n + 1)] = np.eye(4)
         rows[:, iu(n)] = -h * B

@@ -150,3 +150,17 @@ def test_mujoco_corner_box_reaches_the_paper_targets_at_the_paper_c():
     assert s["success"], s["success_unmet"]
     assert all(g["position_error_m"] < 0.002 for g in s["goals"])
     assert s["time_s"] < 45.0
+
+
+def test_a_frictionless_model_estimates_c_and_keeps_mu_p_at_zero():
+    """mu_p = 0 (gym-pusht's contact) has no log mu_p: c is still estimated, mu_p stays 0, and asking
+    to estimate mu_p from 0 is refused in one line."""
+    model = ps.SliderParams(mu_p=0.0)
+    plant = ps.Plant(model.with_(c=0.047))
+    est = CEstimator(model, H)
+    for x0, u, x1 in curved_pushes(plant, n=300):
+        est.update(x0, u, x1)
+    assert est.c == pytest.approx(0.047, rel=0.03) and est.mu_p == 0.0
+    assert est.model.mu_p == 0.0
+    with pytest.raises(ValueError, match="estimate_mu_p = true needs mu_p > 0"):
+        CEstimator(model, H, AdaptSettings(estimate_mu_p=True))

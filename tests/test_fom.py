@@ -32,17 +32,19 @@ def check_family_solution(sx, slider, settings, schedule, z, x0, Xs, Us, tol=2e-
     x_prev = x0 - Xs[:, 0]
     for n, mode in enumerate(schedule):
         j = MODES.index(mode)
-        at = x0 if n == 0 else Xs[:, n]
+        # steps n >= 1 linearised at the nominal with the measured contact offset carried along
+        delta = np.array([0.0, 0.0, 0.0, x0[3] - Xs[3, 0]]) if n else np.zeros(4)
+        at = x0 if n == 0 else Xs[:, n] + delta
         A, B, F, E, D, G = (np.array(v) for v in sx["pscg_linearize"](at, Us[:, n], s, eps))
         Aj, Bj, fj = A[:, 4 * j:4 * j + 4], B[:, 2 * j:2 * j + 2], F[:, j]
         dx_nom = Xs[:, n + 1] - Xs[:, n]
         if n == 0:
             pred = x0 + h * (Bj @ (Us[:, 0] + ub[:, 0])) - Xs[:, 1]
         else:
-            pred = x_prev + h * (fj + Aj @ x_prev + Bj @ ub[:, n]) - dx_nom
+            pred = x_prev + h * (fj + Aj @ (x_prev - delta) + Bj @ ub[:, n]) - dx_nom
         assert np.allclose(xb[:, n], pred, atol=tol), (mode, n)
         for r in MODE_CONE_ROWS[mode]:
-            lhs = D[r] @ ub[:, n] + (0 if n == 0 else E[r] @ x_prev)
+            lhs = D[r] @ ub[:, n] + (0 if n == 0 else E[r] @ (x_prev - delta))
             assert lhs <= G[r, 0] + tol, (mode, n, r)
         u = Us[:, n] + ub[:, n]
         assert np.all(u >= settings.u_lower - tol) and np.all(u <= settings.u_upper + tol)

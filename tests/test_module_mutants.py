@@ -311,8 +311,8 @@ def test_no_node_is_bounded_once_its_parents_bound_reaches_the_incumbent(monkeyp
     """Kills bnb_prune_strict (tests/test_bnb.py::test_bounds_prune_the_tree does not: its trees are
     the same without the test at the pop). bnb's rule: a node whose bound is >= J_inc (1 - gap_rel)
     - GAP_ABS cannot hold a better schedule. A node waiting in the queue with its parent's bound is
-    pruned when it comes out if a better incumbent has been found meanwhile: here (N = 8, a state 8
-    mm and 1.6 deg off a line) that happens to 8 nodes, and none of them is bounded (a relaxation)
+    pruned when it comes out if a better incumbent has been found meanwhile: here (N = 8, a state 12
+    mm and 1.6 deg off a line, the contact 10 mm off the centre) that happens to 8 nodes, and none of them is bounded (a relaxation)
     or solved (a leaf QP) after it leaves the queue. The incumbent is read from the relaxation
     calls (its cost T is passed to each): it only falls, so the threshold used here is never
     below the search's own at that moment."""
@@ -352,7 +352,7 @@ def test_no_node_is_bounded_once_its_parents_bound_reaches_the_incumbent(monkeyp
     monkeypatch.setattr(solver._persp, "solve", spy_relax)
     monkeypatch.setattr(solver, "_qp", spy_qp)
     Xs, Us = line_nominal(1.2, N, 0.03)
-    fom.prepare(Xs[:, 0] + np.array([-0.0007, 0.008, 0.0275, -0.0054]), Xs, Us)
+    fom.prepare(Xs[:, 0] + np.array([-0.0007, 0.012, 0.0275, -0.01]), Xs, Us)
     r = solver.solve(paper_families(N))
     assert r.status == "optimal"
 

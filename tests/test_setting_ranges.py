@@ -87,7 +87,7 @@ def test_every_key_of_every_section_has_a_range_or_is_not_a_number():
     not_numbers = {"run": {"scenario", "mode"}, "scenario": {"reference", "path", "planner", "targets", "poses",
                                                               "obstacles", "contact"},
                    "plant": {"engine", "limit_surface", "support", "shape", "vertices"}, "model": {"shape", "vertices"},
-                   "mpc": {"solver", "osqp_polish", "osqp_scaling"}, "adapt": {"estimate_c", "estimate_mu_p"},
+                   "mpc": {"solver", "osqp_polish", "osqp_scaling"}, "adapt": {"estimate_c", "estimate_mu_p", "estimate_rate"},
                    "miqp": {"blocks", "solver", "algorithm", "fom_cutoff", "polish", "formulation", "options"}}
     for name in SCENARIOS:
         table = config.setting_ranges(name)

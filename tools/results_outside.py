@@ -5,8 +5,10 @@
 
 Runs line, the paper's targets, the default poses and the circle track on six plants (the model
 itself; the model's plant with c = 0.047 m; the exact limit surface over uniform and corner
-support; MuJoCo over uniform and corner support), each with the online estimate of c off and on
-(``[adapt] estimate_c``), the controller's model always the paper's (c = 0.0344 m).  ``--sweep``
+support; MuJoCo over uniform and corner support), each with three adaptations: none, the estimate
+of the rate the model lacks alone (``[adapt] estimate_rate``, integral action), and that with the
+online estimate of c (``estimate_c``, the default); the controller's model always the paper's
+(c = 0.0344 m).  ``--sweep``
 adds the aggregate of sweeps made with ``python -m pushslider_cg.sweep`` (their design.json names
 how).  Everything in the file is computed; nothing is typed by hand.
 """
@@ -32,20 +34,23 @@ PLANTS = {
 SCENARIOS = {"line": {}, "targets": {}, "poses": {}, "track": {"reference": "circle"}}
 
 
+ADAPTS = ((False, False), (False, True), (True, True))  # (estimate_c, estimate_rate)
+
+
 def one(task):
-    scenario, plant_name, adapt = task
+    scenario, plant_name, (adapt, rate) = task
     from pushslider_cg import config
     from pushslider_cg.simulation.plants import make_plant
     from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 
     cfg = config.RunConfig(scenario_name=scenario, plant=dict(PLANTS[plant_name]), scenario=dict(SCENARIOS[scenario]),
-                           adapt={"estimate_c": adapt}).validate()
+                           adapt={"estimate_c": adapt, "estimate_rate": rate}).validate()
     ctrl = config.make_controller(cfg)
     sc = cfg.make_scenario()
     t0 = time.perf_counter()
     log = run_closed_loop(sc, ctrl, make_plant(cfg.plant_params(), cfg.plant_settings()), cfg.plant_substeps())
     s = summarize(log, sc, "fom", "osqp")
-    row = {"scenario": scenario, "plant": plant_name, "adapt": adapt, "success": s["success"],
+    row = {"scenario": scenario, "plant": plant_name, "adapt": adapt, "rate": rate, "success": s["success"],
            "wall_s": time.perf_counter() - t0, "c_final_mm": ctrl.report()["c_final_m"] * 1e3 if adapt else None,
            "unmet": "; ".join(s.get("success_unmet") or [])}
     if scenario in ("targets", "poses"):
@@ -72,13 +77,13 @@ def one(task):
 
 
 def table(rows) -> list[str]:
-    out = ["| scenario | plant | estimate c | success | goals | result | c at the end |",
-           "| --- | --- | --- | --- | --- | --- | --- |"]
+    out = ["| scenario | plant | estimate c | estimate rate | success | goals | result | c at the end |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
         c = f"{r['c_final_mm']:.1f} mm" if r["c_final_mm"] is not None else "-"
         res = r["detail"] + ("" if r["success"] else f" ({r['unmet']})" if r["unmet"] else "")
         res = res.replace("|", "\\|")  # a table cell
-        out.append(f"| {r['scenario']} | {r['plant']} | {'on' if r['adapt'] else 'off'} | "
+        out.append(f"| {r['scenario']} | {r['plant']} | {'on' if r['adapt'] else 'off'} | {'on' if r['rate'] else 'off'} | "
                    f"{'yes' if r['success'] else '**no**'} | {r['reached']} | {res} | {c} |")
     return out
 
@@ -126,7 +131,7 @@ def main(argv=None) -> int:
         if not (d / "aggregate.json").is_file():
             print(f"error: --sweep {str(d)!r} has no aggregate.json", file=sys.stderr)
             return 2
-    tasks = [(sc, p, ad) for sc in SCENARIOS for p in PLANTS for ad in (False, True)]
+    tasks = [(sc, p, ad) for sc in SCENARIOS for p in PLANTS for ad in ADAPTS]
     t0 = time.perf_counter()
     with ProcessPoolExecutor(a.workers) as ex:
         rows = list(ex.map(one, tasks))
@@ -139,10 +144,13 @@ def main(argv=None) -> int:
              f"{len(rows)} runs in {time.perf_counter() - t0:.0f} s. The controller's model is the paper's slider "
              "(c = 34.4 mm, mu_p 0.3) in every row; the scenarios are the run command's defaults.", ""]
     lines += table(rows)
-    on = [r for r in rows if r["adapt"]]
-    off = [r for r in rows if not r["adapt"]]
-    lines += ["", f"Success: {sum(r['success'] for r in off)} / {len(off)} runs without the estimate of c, "
-              f"{sum(r['success'] for r in on)} / {len(on)} with it."]
+    counts = []
+    for c, w in ADAPTS:
+        sel = [r for r in rows if (r["adapt"], r["rate"]) == (c, w)]
+        what = {(False, False): "without adaptation", (False, True): "with the rate estimate alone",
+                (True, True): "with both (the default)"}[(c, w)]
+        counts.append(f"{sum(r['success'] for r in sel)} / {len(sel)} runs {what}")
+    lines += ["", "Success: " + ", ".join(counts) + "."]
     if a.sweep:
         lines += ["", "## Sweeps", ""]
         for d in a.sweep:

@@ -43,6 +43,7 @@ from ..dynamics import native
 from ..dynamics.model import NU, NX
 from ..dynamics.params import SliderParams, check_positive, settings_from_dict, settings_to_dict
 from ..dynamics.ranges import Range
+from .disturbance import PushErrorObserver
 
 # residual units: the QP's characteristic units (qp.STATE_UNITS) for lateral motion and heading
 _LENGTH, _ANGLE = 0.01, 0.1
@@ -60,7 +61,12 @@ class AdaptSettings:
     estimates relative to the model's values; outlier: a residual above this many units is not a
     sample (a push); slide_min [m]: mu_p learns only from periods whose contact drifts more;
     warmup: periods skipped at the start; plan_std: the relative uncertainty below which planning
-    uses the estimate.
+    uses the estimate; estimate_rate: estimate the rate the model lacks and predict with it
+    (``disturbance.PushErrorObserver``: integral action); rate_time_s [s]: that estimate's time constant
+    (its least squares' memory, 0.5 s: 17 periods for its three entries per row, so that
+    MuJoCo's contact jitter averages out; at 0.3 s the circle on MuJoCo's uniform box was 1.00 mm
+    RMS instead of 0.71, the model's plant at c = 0.047 m without the estimate of c 0.95 instead
+    of 1.65).
     """
 
     estimate_c: bool = True
@@ -77,6 +83,8 @@ class AdaptSettings:
     slide_min: float = 2e-4
     warmup: int = 5
     plan_std: float = 0.05
+    estimate_rate: bool = True
+    rate_time_s: float = 0.5
 
     # The estimator divides by the standard deviations and takes logs of the ratios: none may be
     # so small that 1 / std^2 overflows (a prior of 1e-4 already pins the estimate), none so large
@@ -87,11 +95,11 @@ class AdaptSettings:
         "forgetting": Range(0.5, 1.0), "c_min_ratio": Range(0.01, 1.0), "c_max_ratio": Range(1.0, 100.0),
         "mu_p_min_ratio": Range(0.01, 1.0), "mu_p_max_ratio": Range(1.0, 100.0), "outlier": Range(1e-6, 1e3),
         "slide_min": Range(1e-9, 0.1, "m"), "warmup": Range(0, 1_000_000, "periods", integer=True),
-        "plan_std": Range(1e-6, 10.0),
+        "plan_std": Range(1e-6, 10.0), "rate_time_s": Range(1e-3, 1e3, "s"),
     }
 
     def __post_init__(self):
-        for k in ("estimate_c", "estimate_mu_p"):
+        for k in ("estimate_c", "estimate_mu_p", "estimate_rate"):
             if not isinstance(getattr(self, k), bool):
                 raise ValueError(f"{k} must be true or false, got {getattr(self, k)!r}")
         ratios = ("c_min_ratio", "c_max_ratio", "mu_p_min_ratio", "mu_p_max_ratio")
@@ -106,7 +114,7 @@ class AdaptSettings:
 
     @property
     def active(self) -> bool:
-        return self.estimate_c or self.estimate_mu_p
+        return self.estimate_c or self.estimate_mu_p or self.estimate_rate
 
     @classmethod
     def from_dict(cls, d: dict | None, where: str = "adapt") -> "AdaptSettings":
@@ -149,7 +157,12 @@ class CEstimator:
         self.slider, self.h = slider, check_positive("h", h)
         self.settings = s = settings or AdaptSettings()
         self.c0, self.mu_p0 = slider.c, slider.mu_p
-        self.theta0 = np.array([math.log(self.c0), math.log(self.mu_p0)])
+        # a frictionless contact (mu_p = 0) has no log mu_p: it stays 0, and only c is estimated
+        self.frictionless = self.mu_p0 == 0.0
+        if self.frictionless and s.estimate_mu_p:
+            raise ValueError("adapt.estimate_mu_p = true needs mu_p > 0 in the model (0: a frictionless contact, "
+                             "whose mu_p no push can raise): set adapt.estimate_mu_p = false")
+        self.theta0 = np.array([math.log(self.c0), 0.0 if self.frictionless else math.log(self.mu_p0)])
         self.theta = self.theta0.copy()
         self.active = np.array([s.estimate_c, s.estimate_mu_p])
         self.prior = np.diag([1.0 / s.prior_std ** 2, 1.0 / s.mu_p_prior_std ** 2])
@@ -170,7 +183,7 @@ class CEstimator:
 
     @property
     def mu_p(self) -> float:
-        return math.exp(self.theta[1])
+        return 0.0 if self.frictionless else math.exp(self.theta[1])
 
     @property
     def model(self) -> SliderParams:
@@ -183,8 +196,9 @@ class CEstimator:
 
     @property
     def confident(self) -> bool:
-        """Every estimated parameter known to ``plan_std`` (relative) or better."""
-        return bool(np.all(self.std[self.active] < self.settings.plan_std))
+        """Every estimated parameter known to ``plan_std`` (relative) or better; False when none is
+        estimated (``[adapt]`` on for the rate estimate alone: there is no estimate to plan with)."""
+        return bool(self.active.any() and np.all(self.std[self.active] < self.settings.plan_std))
 
     def _xdot(self, x, u, c, mu_p):
         f = self._f
@@ -277,7 +291,12 @@ class AdaptiveController:
         self.adapt = settings or AdaptSettings()
         self.settings = inner.settings
         self.slider = inner.slider  # the configured model: the planner plans with it
-        self.estimator = CEstimator(inner.slider, inner.settings.h, self.adapt, model=model)
+        self.estimator = est = CEstimator(inner.slider, inner.settings.h, self.adapt, model=model)
+        self.observer = None
+        if self.adapt.estimate_rate:
+            self.observer = PushErrorObserver(lambda x, u: est.predict(x, u, est.c), inner.settings.h,
+                                              0.5 * inner.slider.b, self.adapt.rate_time_s, self.adapt.warmup,
+                                              self.adapt.outlier, self.adapt.noise_std, slip_max=self.adapt.slide_min)
         self._last: tuple | None = None
         self.c_history: list = []
         self.mu_p_history: list = []
@@ -286,7 +305,14 @@ class AdaptiveController:
         return getattr(self.__dict__["inner"], name)
 
     def reset(self) -> None:
+        """No last sample (a new contact: the next tick's state is not one period after it). The
+        estimate of c stays (the same object); the model's error per push starts again at zero: it
+        was learnt at another contact point and push (a face-switching run on MuJoCo lost the
+        contact on 8 of 36 runs pushing on with the last push's error)."""
         self._last = None
+        if self.observer is not None:
+            self.observer.reset()
+            self.inner.set_disturbance(self.observer.D)
 
     def model_now(self) -> SliderParams:
         """The model to plan with now: the estimate once it is known to ``plan_std``, else the configured
@@ -296,10 +322,12 @@ class AdaptiveController:
     def control(self, x0, Xs, Us):
         if self._last is not None:
             est = self.estimator
+            if self.observer is not None:  # with the c the MPC used over that period
+                self.inner.set_disturbance(self.observer.update(self._last[0], self._last[1], x0))
             est.update(self._last[0], self._last[1], x0)
             m = self.inner.slider
             # a change below 1e-4 (relative) moves no input measurably: the linearisation is not redone
-            if abs(est.c / m.c - 1.0) > 1e-4 or abs(est.mu_p / m.mu_p - 1.0) > 1e-4:
+            if abs(est.c / m.c - 1.0) > 1e-4 or abs(est.mu_p - m.mu_p) > 1e-4 * m.mu_p:
                 self.inner.set_model(est.model)
         res = self.inner.control(x0, Xs, Us)
         self._last = (np.array(x0, float), np.array(res.u, float))
@@ -315,4 +343,7 @@ class AdaptiveController:
                 "mu_p_model": self.estimator.mu_p0, "mu_p_final": self.estimator.mu_p,
                 "mu_p_min": min(self.mu_p_history, default=self.estimator.mu_p0),
                 "mu_p_max": max(self.mu_p_history, default=self.estimator.mu_p0),
-                "samples": self.estimator.samples, "skipped": self.estimator.skipped}
+                "samples": self.estimator.samples, "skipped": self.estimator.skipped,
+                "estimate_c": self.adapt.estimate_c,
+                "push_error_final": None if self.observer is None else self.observer.D.tolist(),
+                "push_error_samples": 0 if self.observer is None else self.observer.samples}

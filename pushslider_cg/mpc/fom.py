@@ -158,6 +158,11 @@ class FOMController:
         self.slider = slider
         self.data.set_slider(slider)
 
+    def set_disturbance(self, D) -> None:
+        """Predict with the model's error per push D (3 x 3: f += R(theta) D [v_n, v_t, v_n p_y]) from
+        the next tick on (``HorizonData.set_disturbance``; zeros: the model alone)."""
+        self.data.set_disturbance(D)
+
     def prepare(self, x0, Xs, Us) -> None:
         """Fill every family's QP numbers for this tick (linearisation + gathers)."""
         self.data.fill(x0, Xs, Us)

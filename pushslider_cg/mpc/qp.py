@@ -14,8 +14,16 @@ For a schedule j_0 .. j_{N-1} the constraints l <= A z <= u are, in row order:
 * input bounds on the total input: lo - u*_n <= u_bar_n <= hi - u*_n;
 * contact bounds: -p_max - p*_n <= x_bar_n[p_y] <= p_max - p*_n, n = 1..N.
 
+Here f_j, A_jn, B_jn and the cone rows of steps n >= 1 are evaluated at the nominal with the
+measured contact offset carried along (p_y*_n + p_y(x_0) - p_y*_0; a sticking contact stays where
+it is) and written about the nominal (f_j - A_jn dp e_p, G_jn + E_jn dp e_p): at a nominal at
+rest (u* = 0) the Jacobian in p_y vanishes, and linearised at p_y* a push at an off-centre
+contact would look straight from step 1 on.  An estimated disturbance D (the model's error per
+push, ``set_disturbance``) adds R(theta) D [v_n, v_t, v_n p_y] to every mode's f_j, in its value
+and in B.
+
 The numbers come from one call of the compiled horizon linearisation (evaluated
-at x_0 for n = 0 and at the nominal for n >= 1) written straight into a shared
+at x_0 for n = 0 and at the shifted nominal for n >= 1) written straight into a shared
 data buffer; each matrix nonzero and bound is then ``c0 + sum_k c_k buf[i_k]``
 with index arrays fixed at setup: a few numpy gathers per tick, no Python loop.
 """
@@ -67,10 +75,48 @@ class HorizonData:
         self._lin.args[3][0] = settings.epsilon
         self._X = self._lin.arg_mat[0]
         self._U = self._lin.arg_mat[1]
+        self._F = self.block("F").reshape(N, NMODES, NX)  # a view: F[n, j] = f_j at step n's point
+        self._A = self.block("A").reshape(N, NMODES, NX, NX)  # A[n, j, k, r] = d f_j[r] / d x[k]
+        self._B = self.block("B").reshape(N, NMODES, NU, NX)  # B[n, j, k, r] = d f_j[r] / d u[k]
+        self._E = self.block("E").reshape(N, NX, NCONE)  # E[n, k, row]
+        self._G = self.block("G").reshape(N, NCONE)
+        self.disturbance = np.zeros((3, 3))  # the model's error per push (set_disturbance)
 
     def set_slider(self, slider: SliderParams) -> None:
         """The model's slider from the next ``fill`` on (its c, mu_p, a: e.g. an estimated c)."""
         self._lin.args[2][:] = slider.vector()
+
+    def set_disturbance(self, D) -> None:
+        """The model's error per push, added to every mode's f from the next ``fill`` on:
+        f += R(theta) D [v_n, v_t, v_n p_y] (rows along, across, turn in the slider's frame; the
+        position rows turned into the world by the step's heading), in its value at (u*, the
+        step's linearisation point) and in B; its change with the state over the horizon is
+        neglected.  D (3, 3), SI (``disturbance.PushErrorObserver.D`` estimates it: offset-free
+        MPC); zeros: the model alone."""
+        D = np.asarray(D, float)
+        if D.shape != (3, 3) or not np.all(np.isfinite(D)):
+            raise ValueError(f"the disturbance D is a 3 x 3 matrix of finite numbers, got {D!r}")
+        self.disturbance = D.copy()
+
+    def _add_disturbance(self) -> None:
+        D = self.disturbance
+        if not D.any():
+            return
+        theta, py = self._X[2, :], self._X[3, :]  # step n's linearisation point (x0 for n = 0)
+        vn, vt = self._U[0, :], self._U[1, :]
+        c, s = np.cos(theta), np.sin(theta)
+        # in the slider's frame: the error at u* and its derivatives in v_n and v_t, rows (along, across, turn)
+        body = np.empty((3, 3, theta.size))  # (what, row, step)
+        body[0] = D[:, 0, None] * vn + D[:, 1, None] * vt + D[:, 2, None] * (vn * py)
+        body[1] = D[:, 0, None] + D[:, 2, None] * py
+        body[2] = D[:, 1, None]
+        world = np.empty_like(body)  # the position rows turned into the world by the step's heading
+        world[:, 0] = c * body[:, 0] - s * body[:, 1]
+        world[:, 1] = s * body[:, 0] + c * body[:, 1]
+        world[:, 2] = body[:, 2]
+        self._F[:, :, :3] += world[0].T[:, None, :]
+        self._B[:, :, 0, :3] += world[1].T[:, None, :]
+        self._B[:, :, 1, :3] += world[2].T[:, None, :]
 
     def block(self, name: str) -> np.ndarray:
         """A view of one named block of the buffer."""
@@ -106,8 +152,19 @@ class HorizonData:
         x0 = state_near(x0, Xs[2, 0])
         self._X[:, 0] = x0
         self._X[:, 1:] = Xs[:, 1:self.N]
+        # Steps n >= 1 are linearised at the measured contact point carried along the nominal (a
+        # sticking contact stays where it is), not at the nominal's: where the nominal is at rest
+        # (u* = 0) the Jacobian in p_y vanishes, and linearised at the nominal's p_y a push at an
+        # off-centre contact would look straight from step 1 on, so the QP would postpone every
+        # correction to step 1 (and the slider stop short of a track's end).
+        dp = x0[3] - Xs[3, 0]
+        self._X[3, 1:] += dp
         self._U[:] = Us
         self._lin()
+        if dp != 0.0:  # back to deviations from the nominal: f(x_lin) + A (x_bar - dp e_p), h likewise
+            self._F[1:] -= self._A[1:, :, 3, :] * dp
+            self._G[1:] += self._E[1:, 3, :] * dp
+        self._add_disturbance()
         self.block("xbar0")[:] = x0 - Xs[:, 0]
         self.block("dxs")[:] = (Xs[:, 1:] - Xs[:, :-1]).ravel(order="F")
         self.block("us")[:] = Us.ravel(order="F")

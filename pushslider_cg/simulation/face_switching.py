@@ -80,6 +80,7 @@ class FaceController:
     def __init__(self, contact: FaceContact, controllers: dict, slider):
         self.contact, self.controllers, self.slider = contact, controllers, slider
         self.settings = next(iter(controllers.values())).settings
+        self._relocated = False  # a relocation ran since the active face's controller last ticked
         if all(hasattr(c, "model_now") for c in controllers.values()):
             self.model_now = self._model_now  # the scenario plans with the adapted c (adaptation.py)
 
@@ -114,9 +115,14 @@ class FaceController:
 
     def control(self, x0, Xs, Us):
         if self.contact.command is not None:
+            self._relocated = True
             return ControlResult(u=np.array(self.contact.command, float), family="relocate", costs={},
                                  statuses={}, solve_times_s={}, iterations={})
         ctrl = self.controllers[self.contact.face]
+        if self._relocated and hasattr(ctrl, "reset"):
+            # its last sample is from before the relocation: not one period's motion (adaptation.py)
+            ctrl.reset()
+        self._relocated = False
         return ctrl.control(self.contact.to_face(x0), self.contact.to_face(np.asarray(Xs, float).T).T, Us)
 
 

@@ -102,9 +102,15 @@ static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *U
   const double *arg[PSCG_FOM_LIN_SZ_ARG];
   double *res[PSCG_FOM_LIN_SZ_RES];
   int n, i;
+  double dp;
   for (i = 0; i < NX; ++i) c->X[i] = x0[i];
   c->X[2] = pscg_nearest_branch(x0[2], Xs[2]); /* the heading on the circle, near the nominal's */
   for (i = NX; i < NX * N; ++i) c->X[i] = Xs[i];
+  /* steps n >= 1 at the measured contact point carried along the nominal (qp.py fill: at a
+   * nominal at rest the Jacobian in p_y vanishes, and a push at an off-centre contact would
+   * look straight from step 1 on) */
+  dp = x0[3] - Xs[3];
+  for (n = 1; n < N; ++n) c->X[NX * n + 3] += dp;
   for (i = 0; i < NU * N; ++i) c->U[i] = Us[i];
 #if PSCG_FOM_LIN_BATCH
   arg[0] = c->X;
@@ -134,6 +140,16 @@ static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *U
     if (PSCG_FOM_LINEARIZE(arg, res, NULL, c->w, 0) != 0) return PSCG_FOM_EMODEL;
   }
 #endif
+  if (dp != 0.0) /* back to deviations from the nominal: f(x_lin) - A dp e_p, G + E dp e_p */
+    for (n = 1; n < N; ++n) {
+      int j, r;
+      for (j = 0; j < PSCG_NMODES; ++j)
+        for (r = 0; r < NX; ++r)
+          b[PSCG_FOM_OFF_F + (PSCG_NMODES * n + j) * NX + r] -=
+              b[PSCG_FOM_OFF_A + (NX * PSCG_NMODES * n + NX * j + 3) * NX + r] * dp;
+      for (r = 0; r < PSCG_NCONE; ++r)
+        b[PSCG_FOM_OFF_G + PSCG_NCONE * n + r] += b[PSCG_FOM_OFF_E + (NX * n + 3) * PSCG_NCONE + r] * dp;
+    }
   for (i = PSCG_FOM_OFF_A; i < PSCG_FOM_OFF_E; ++i) b[i] *= s->h; /* A, B, F blocks times h */
   for (i = 0; i < NX; ++i) b[PSCG_FOM_OFF_XBAR0 + i] = c->X[i] - Xs[i];
   for (n = 0; n < N; ++n)

@@ -77,6 +77,7 @@ static int replay(const char *path, int repeats) {
     fprintf(stderr, "%s: bad settings line\n", path);
     goto done;
   }
+  pscg_fom_default_settings(&s); /* every field, then what the file sets */
   s.h = st[0];
   s.v_n_min = st[1];
   s.v_n_max = st[2];
