@@ -200,7 +200,7 @@ def closed_loop_track(plant, adapt):
     from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 
     cfg = config.RunConfig(scenario_name="track", scenario={"reference": "circle"},
-                           adapt={"estimate_c": False, **adapt}).validate()
+                           adapt={"estimate_c": False, "estimate_rate": True, **adapt}).validate()
     ctrl, sc = config.make_controller(cfg), cfg.make_scenario()
     log = run_closed_loop(sc, ctrl, plant, cfg.plant_substeps())
     return summarize(log, sc, "fom", "osqp")["error_vs_reference"]
@@ -221,15 +221,17 @@ def test_the_observer_removes_the_offset_of_an_injected_motion_error():
     assert on["rms_m"] < 1.0e-3 and on["max_m"] < 2.5e-3, on
 
 
-def test_a_face_switching_run_does_not_estimate_the_error_per_push():
+def test_the_error_per_push_is_opt_in_and_off_in_a_face_switching_run():
     """Its faces' controllers push briefly from a face's end at the cone's limit; with the estimate
     the MuJoCo faces sweep lost the contact on 8 of its first 40 runs (none without): off there,
     on for the single-face loop."""
     from pushslider_cg import config
 
-    cfg = config.RunConfig(scenario_name="poses", scenario={"planner": "faces"}).validate()
+    cfg = config.RunConfig(scenario_name="poses", scenario={"planner": "faces"}, adapt={"estimate_rate": True}).validate()
     assert config.make_controller(cfg, face_switching=True).observer is None
     assert config.make_controller(cfg).observer is not None
+    default = config.RunConfig(scenario_name="line").validate()
+    assert getattr(config.make_controller(default), "observer", None) is None  # off by default
     sc = cfg.make_scenario()
     ctrl = config.make_controller(cfg)
     faces_ctrl, _ = config.face_switching(cfg, sc, ctrl, ps.Plant(cfg.plant_params()))

@@ -61,8 +61,10 @@ class AdaptSettings:
     estimates relative to the model's values; outlier: a residual above this many units is not a
     sample (a push); slide_min [m]: mu_p learns only from periods whose contact drifts more;
     warmup: periods skipped at the start; plan_std: the relative uncertainty below which planning
-    uses the estimate; estimate_rate: estimate the rate the model lacks and predict with it
-    (``disturbance.PushErrorObserver``: integral action); rate_time_s [s]: that estimate's time constant
+    uses the estimate; estimate_rate: estimate the model's error per push and predict with it
+    (``disturbance.PushErrorObserver``: integral action; off by default: with sensor noise of
+    0.3 mm / 0.3 deg and one tick of delay it learns the delay as an error, and the line sweep's
+    runs ended up to 11 mm and 66 deg off); rate_time_s [s]: that estimate's time constant
     (its least squares' memory, 0.5 s: 17 periods for its three entries per row, so that
     MuJoCo's contact jitter averages out; at 0.3 s the circle on MuJoCo's uniform box was 1.00 mm
     RMS instead of 0.71, the model's plant at c = 0.047 m without the estimate of c 0.95 instead
@@ -83,7 +85,7 @@ class AdaptSettings:
     slide_min: float = 2e-4
     warmup: int = 5
     plan_std: float = 0.05
-    estimate_rate: bool = True
+    estimate_rate: bool = False
     rate_time_s: float = 0.5
 
     # The estimator divides by the standard deviations and takes logs of the ratios: none may be
