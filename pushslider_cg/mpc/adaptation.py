@@ -44,9 +44,10 @@ from ..dynamics.model import NU, NX
 from ..dynamics.params import SliderParams, check_positive, settings_from_dict, settings_to_dict
 from ..dynamics.ranges import Range
 from .disturbance import PushErrorObserver
+from .qp import ANGLE_UNIT, LENGTH_UNIT
 
-# residual units: the QP's characteristic units (qp.STATE_UNITS) for lateral motion and heading
-_LENGTH, _ANGLE = 0.01, 0.1
+# residual units: the QP's characteristic units for lateral motion and heading
+_LENGTH, _ANGLE = LENGTH_UNIT, ANGLE_UNIT
 
 
 @dataclass(frozen=True)

@@ -50,9 +50,10 @@ import numpy as np
 
 from ..dynamics.model import NU, NX
 from ..dynamics.params import check_positive
+from .qp import ANGLE_UNIT, LENGTH_UNIT
 
-# residual units: the QP's characteristic units (qp.STATE_UNITS) for position and heading
-_LENGTH, _ANGLE = 0.01, 0.1
+# residual units: the QP's characteristic units for position and heading
+_LENGTH, _ANGLE = LENGTH_UNIT, ANGLE_UNIT
 _SCALE = np.array([_LENGTH, _LENGTH, _ANGLE])
 # which entries of D a symmetric slider pushed at the centre leaves at zero: the along row's v_t
 # and v_n p_y columns, the across and turn rows' v_n column (the error is odd in v_t and p_y)
