@@ -25,7 +25,7 @@ from .simulation.plant import Plant
 from .simulation.scenarios import make_scenario, paper_experiment
 from .simulation.simulate import RecordingController, run_closed_loop
 
-PARTS = ("linearize", "update", "solve", "tick")
+PARTS = ("linearize", "update", "solve", "tick", "learn")
 
 
 def replay_states(scenario: str, settings: MPCSettings) -> list:
@@ -95,8 +95,12 @@ def bench_fom(name: str, make_ctrl, states, reps: int, warmup: int) -> tuple[lis
     for rep in range(reps):  # pass 2: the whole tick, as the closed loop calls it
         for i, (x0, Xs, Us) in enumerate(states):
             dt, res = _timed(lambda: ctrl.control(x0, Xs, Us))
+            # an adapting controller learns from the period after its input is out (adaptation.py)
+            dt_learn = _timed(ctrl.learn)[0] if hasattr(ctrl, "learn") else None
             if rep > 0 or i >= warmup:
                 rec["tick"].append(dt)
+                if dt_learn is not None:
+                    rec["learn"].append(dt_learn)
             if rep == reps - 1:
                 u0.append(res.u)
     rows = [{"name": name, "part": p, **stats_us(v)} for p, v in rec.items() if v]
@@ -415,9 +419,13 @@ def format_table(out: dict) -> str:
         tick = {r["name"]: r for r in out["results"] if r["scenario"] == sc and r["part"] == "tick"}
         if "fom-osqp" in tick and "fom-osqp-adapt" in tick:
             a, b = tick["fom-osqp-adapt"], tick["fom-osqp"]
-            lines.append(f"{sc}: the online estimate of c costs {a['median_us'] - b['median_us']:+.1f} us per tick "
-                         f"(fom-osqp-adapt / fom-osqp medians {a['median_us'] / b['median_us']:.3f}, p95 "
-                         f"{a['p95_us'] / b['p95_us']:.3f})")
+            learn = next((r for r in out["results"] if r["scenario"] == sc and r["name"] == "fom-osqp-adapt"
+                          and r["part"] == "learn"), None)
+            lines.append(f"{sc}: the online estimates (c and the error per push) cost {a['median_us'] - b['median_us']:+.1f} us "
+                         f"per tick (fom-osqp-adapt / fom-osqp medians {a['median_us'] / b['median_us']:.3f}, p95 "
+                         f"{a['p95_us'] / b['p95_us']:.3f})"
+                         + (f"; their learning, after the input is out, median {learn['median_us']:.0f} us, "
+                            f"p95 {learn['p95_us']:.0f} us" if learn else ""))
     for r in out["ratios"]:
         k = r["speedup_vs_reference_median"]
         lines.append(f"{r['scenario']}: {r['name']} tick is "

@@ -157,6 +157,10 @@ def format_summary(s: dict) -> str:
     if tm["median"] is not None:
         rows.append(("tick time", f"median {tm['median']:.3f} ms, p95 {tm['p95']:.3f} ms, max {tm['max']:.3f} ms "
                                   f"(period {s['h_s'] * 1e3:.0f} ms)"))
+    lm = s.get("learn_ms")
+    if lm and lm["median"] is not None:
+        rows.append(("learning", f"median {lm['median']:.3f} ms, max {lm['max']:.3f} ms per period, after the "
+                                 f"input went out (the estimates' update, apart from the tick)"))
     if s.get("plant"):
         pm = s.get("plant_step_ms") or {}
         rows.append(("plant", s["plant"] + (f"; its step: median {pm['median']:.2f} ms per period, apart from "

@@ -100,6 +100,24 @@ def curved_nominal(rng, N: int, h: float, slider: SliderParams | None = None, sl
     return Xs, Us, modes
 
 
+def _push_error_jacobian_u(x, D) -> np.ndarray:
+    """d/du of R(theta) D [v_n, v_t, v_n p_y] (4 x 2; the error is linear in u): numpy, not the model's."""
+    th, py = x[2], x[3]
+    Rot = np.array([[np.cos(th), -np.sin(th), 0.0], [np.sin(th), np.cos(th), 0.0], [0.0, 0.0, 1.0], [0.0, 0.0, 0.0]])
+    return Rot @ np.asarray(D, float) @ np.array([[1.0, 0.0], [0.0, 1.0], [py, 0.0]])
+
+
+def _central_difference(fun, x, step=1e-6) -> np.ndarray:
+    """d fun / d x by central differences (columns per x's entries)."""
+    x = np.asarray(x, float)
+    cols = []
+    for k in range(x.size):
+        e = np.zeros(x.size)
+        e[k] = step
+        cols.append((fun(x + e) - fun(x - e)) / (2 * step))
+    return np.array(cols).T
+
+
 def family_qp(schedule, x0, Xs, Us, settings: MPCSettings, slider: SliderParams | None = None, disturbance=None):
     """(P, A, l, u) of one schedule's QP, dense, in qp.py's documented variable and row order.
 
@@ -125,15 +143,12 @@ def family_qp(schedule, x0, Xs, Us, settings: MPCSettings, slider: SliderParams 
             delta[3] = x0[3] - Xs[3, 0]
         at = x0 if n == 0 else Xs[:, n] + delta  # step 0 at the measured state
         A, B, f, r, Ex, Du = linearize(at, Us[:, n], s, eps)[mode]
-        f, r = f - A @ delta, r - Ex @ delta  # about the nominal: f(at) + A (x_bar - delta)
         if disturbance is not None:  # + R(theta) D [v_n, v_t, v_n p_y] at the point, linear in u
-            th, py = at[2], at[3]
-            D = np.asarray(disturbance, float)
-            Rot = np.array([[np.cos(th), -np.sin(th), 0.0], [np.sin(th), np.cos(th), 0.0], [0.0, 0.0, 1.0],
-                            [0.0, 0.0, 0.0]])
-            G = Rot @ D @ np.array([[1.0, 0.0], [0.0, 1.0], [py, 0.0]])  # d error / d u (4 x 2)
+            G = _push_error_jacobian_u(at, disturbance)
             f = f + G @ Us[:, n]
             B = B + G
+            A = A + _central_difference(lambda x: _push_error_jacobian_u(x, disturbance) @ Us[:, n], at)
+        f, r = f - A @ delta, r - Ex @ delta  # about the nominal: f(at) + A (x_bar - delta)
         rows = np.zeros((4, nz))
         rows[:, ix(n + 1)] = np.eye(4)
         rows[:, iu(n)] = -h * B

@@ -6,8 +6,8 @@
 Runs line, the paper's targets, the default poses and the circle track on six plants (the model
 itself; the model's plant with c = 0.047 m; the exact limit surface over uniform and corner
 support; MuJoCo over uniform and corner support), each with four adaptations: none, the estimate
-of the model's error per push alone (``[adapt] estimate_rate``, integral action, opt-in), the
-online estimate of c alone (``estimate_c``, the default), and both; the controller's model always the paper's
+of the model's error per push alone (``[adapt] estimate_rate``, integral action), the
+online estimate of c alone (``estimate_c``), and both (the default); the controller's model always the paper's
 (c = 0.0344 m).  ``--sweep``
 adds the aggregate of sweeps made with ``python -m pushslider_cg.sweep`` (their design.json names
 how).  Everything in the file is computed; nothing is typed by hand.
@@ -148,7 +148,7 @@ def main(argv=None) -> int:
     for c, w in ADAPTS:
         sel = [r for r in rows if (r["adapt"], r["rate"]) == (c, w)]
         what = {(False, False): "without adaptation", (False, True): "with the rate estimate alone",
-                (True, False): "with the estimate of c alone (the default)", (True, True): "with both"}[(c, w)]
+                (True, False): "with the estimate of c alone", (True, True): "with both (the default)"}[(c, w)]
         counts.append(f"{sum(r['success'] for r in sel)} / {len(sel)} runs {what}")
     lines += ["", "Success: " + ", ".join(counts) + "."]
     if a.sweep:

@@ -35,6 +35,9 @@ def model_functions(horizon: int = DEFAULT_HORIZON) -> dict[str, ca.Function]:
     batch_name = f"{model.PREFIX}linearize_n{horizon}"
     # slider and eps are shared by all steps (not repeated along the horizon)
     funs[batch_name] = lin.map(batch_name, "serial", horizon, [2, 3], [])
+    err = funs[model.PREFIX + "push_error"]
+    err_name = f"{model.PREFIX}push_error_n{horizon}"
+    funs[err_name] = err.map(err_name, "serial", horizon, [2], [])  # D is shared by all steps
     return funs
 
 
@@ -182,13 +185,19 @@ _DOCS = {
         " *   F = [f1 f2 f3], and the cone rows E dx + D du <= G (rows: stick upper, stick lower,\n"
         " *   slide up, slide down); eps: margin of the strict sliding inequalities (m/s)."
     ),
+    "pscg_push_error": (
+        "the model's error per push added to every mode's x_dot, g = R(theta) D [v_n, v_t, v_n p_y]\n"
+        " *   (D 3 x 3 column-major: rows along, across, turn in the slider's frame), and its exact\n"
+        " *   Jacobians A = dg/dx, B = dg/du (offset-free MPC's disturbance)."
+    ),
 }
 
 
 def _doc_of(name: str) -> str:
     if name in _DOCS:
         return _DOCS[name]
-    return "pscg_linearize over a horizon: column blocks of step n for each output (serial map)."
+    base = name.rsplit("_n", 1)[0]
+    return f"{base} over a horizon: column blocks of step n for each output (serial map)."
 
 
 def generate(horizon: int = DEFAULT_HORIZON) -> tuple[list[GeneratedFile], dict]:

@@ -133,6 +133,19 @@ def hybrid_dynamics(x, u, s):
     return xdot, code
 
 
+def push_error(x, u, d):
+    """The model's error per push in the world, R(theta) D [v_n, v_t, v_n p_y] (p_y's row 0).
+
+    D (3 x 3; ``d`` its 9 entries column-major), rows along the push, across it and the turn in
+    the slider's frame: what the model lacks and an observer estimates (offset-free MPC,
+    ``mpc/disturbance.py``).  Linear in the push, as a quasi-static motion's error must be (a
+    slider at rest does not drift), and in the contact point's offset.
+    """
+    D = ca.reshape(d, 3, 3)
+    e = D @ ca.vertcat(u[0], u[1], u[0] * x[3])
+    return ca.vertcat(_rotation(x[2]) @ e[0:2], e[2], 0)
+
+
 # ---------------------------------------------------------------------------
 # The functions that are generated as C.  Names carry the exported prefix.
 PREFIX = "pscg_"
@@ -161,6 +174,8 @@ def linearization(x, u, s, eps):
 def functions() -> dict[str, ca.Function]:
     """The model as CasADi Functions, keyed by exported C name (all SX, all dense)."""
     x, u, s, eps = _symbols()
+    d = ca.SX.sym("D", 9)
+    g = push_error(x, u, d)
     gamma_t, gamma_b = motion_cone(x, s)
     fs = mode_dynamics(x, u, s)
     xdot, code = hybrid_dynamics(x, u, s)
@@ -174,6 +189,9 @@ def functions() -> dict[str, ca.Function]:
         "linearize": ca.Function(
             PREFIX + "linearize", [x, u, s, eps], list(lin),
             ["x", "u", "slider", "eps"], ["A", "B", "F", "E", "D", "G"]),
+        "push_error": ca.Function(
+            PREFIX + "push_error", [x, u, d], [g, ca.jacobian(g, x), ca.jacobian(g, u)],
+            ["x", "u", "D"], ["g", "A", "B"]),
     }
     return {PREFIX + k: _densify(f) for k, f in fun.items()}
 

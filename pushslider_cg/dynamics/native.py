@@ -294,6 +294,14 @@ class NativeModel:
             return self.fn[name]
         return self.fn["pscg_linearize"].map(name, "serial", n, [2, 3], [])
 
+    def push_error_horizon(self, n: int) -> ca.Function:
+        """The model's error per push and its Jacobians over n steps (``model.push_error``): the
+        compiled batch when it exists, else a serial map of the per-step function."""
+        name = f"pscg_push_error_n{n}"
+        if name in self.fn:
+            return self.fn[name]
+        return self.fn["pscg_push_error"].map(name, "serial", n, [2], [])
+
 
 @lru_cache(maxsize=1)
 def load() -> NativeModel:

@@ -52,7 +52,7 @@ ERRORS = {-1: "NULL argument", -2: "non-finite input", -3: "invalid settings", -
 class _Settings(ctypes.Structure):
     _fields_ = [("h", ctypes.c_double), ("v_n_min", ctypes.c_double), ("v_n_max", ctypes.c_double),
                 ("v_t_max", ctypes.c_double), ("p_y_max", ctypes.c_double), ("epsilon", ctypes.c_double),
-                ("slider", ctypes.c_double * 3), ("n_threads", ctypes.c_int)]
+                ("slider", ctypes.c_double * 3), ("n_threads", ctypes.c_int), ("push_error", ctypes.c_double * 9)]
 
 
 def _result_type(nfam: int):
@@ -224,6 +224,16 @@ class CFOMController:
             iterations={k: int(r.iterations[i]) for i, k in enumerate(names)},
             polish={k: POLISH.get(r.polish[i], str(r.polish[i])) for i, k in enumerate(names)},
             fallback=FALLBACKS[r.fallback], failed=[k for i, k in enumerate(names) if r.status[i] != 1])
+
+    def set_disturbance(self, D) -> None:
+        """The model's error per push from the next tick on (``FOMController.set_disturbance``; the
+        C struct's ``settings.push_error``): D (3, 3) SI, zeros: the model alone."""
+        D = np.asarray(D, float)
+        if D.shape != (3, 3) or not np.all(np.isfinite(D)):
+            raise ValueError(f"the disturbance D is a 3 x 3 matrix of finite numbers, got {D!r}")
+        self._require_open()
+        self._csettings.push_error[:] = D.ravel(order="F").tolist()
+        self._check(self._lib.pscg_fom_set_settings(self._mem, ctypes.byref(self._csettings)), "pscg_fom_set_settings")
 
     def plan(self) -> np.ndarray | None:
         """The last plan's absolute inputs (2, N), or None."""

@@ -63,9 +63,12 @@ class AdaptSettings:
     sample (a push); slide_min [m]: mu_p learns only from periods whose contact drifts more;
     warmup: periods skipped at the start; plan_std: the relative uncertainty below which planning
     uses the estimate; estimate_rate: estimate the model's error per push and predict with it
-    (``disturbance.PushErrorObserver``: integral action; off by default: with sensor noise of
-    0.3 mm / 0.3 deg and one tick of delay it learns the delay as an error, and the line sweep's
-    runs ended up to 11 mm and 66 deg off); rate_time_s [s]: that estimate's time constant
+    (``disturbance.PushErrorObserver``: integral action, default true); rate_window [periods]: a
+    sample of it sums this many consecutive periods (sensor noise telescopes); rate_delay_ticks
+    [ticks]: the actuation delay it tolerates (a period is a sample only when the input was steady
+    over this many periods before it; with one period per sample and no such rule, 0.3 mm /
+    0.3 deg of sensor noise and one tick of delay were learnt as an error and a line sweep's runs
+    ended up to 11 mm and 66 deg off); rate_time_s [s]: that estimate's time constant
     (its least squares' memory, 0.5 s: 17 periods for its three entries per row, so that
     MuJoCo's contact jitter averages out; at 0.3 s the circle on MuJoCo's uniform box was 1.00 mm
     RMS instead of 0.71, the model's plant at c = 0.047 m without the estimate of c 0.95 instead
@@ -86,8 +89,10 @@ class AdaptSettings:
     slide_min: float = 2e-4
     warmup: int = 5
     plan_std: float = 0.05
-    estimate_rate: bool = False
+    estimate_rate: bool = True
     rate_time_s: float = 0.5
+    rate_window: int = 5
+    rate_delay_ticks: int = 2
 
     # The estimator divides by the standard deviations and takes logs of the ratios: none may be
     # so small that 1 / std^2 overflows (a prior of 1e-4 already pins the estimate), none so large
@@ -99,6 +104,7 @@ class AdaptSettings:
         "mu_p_min_ratio": Range(0.01, 1.0), "mu_p_max_ratio": Range(1.0, 100.0), "outlier": Range(1e-6, 1e3),
         "slide_min": Range(1e-9, 0.1, "m"), "warmup": Range(0, 1_000_000, "periods", integer=True),
         "plan_std": Range(1e-6, 10.0), "rate_time_s": Range(1e-3, 1e3, "s"),
+        "rate_window": Range(1, 1000, "periods", integer=True), "rate_delay_ticks": Range(0, 1000, "ticks", integer=True),
     }
 
     def __post_init__(self):
@@ -299,8 +305,10 @@ class AdaptiveController:
         if self.adapt.estimate_rate:
             self.observer = PushErrorObserver(lambda x, u: est.predict(x, u, est.c), inner.settings.h,
                                               0.5 * inner.slider.b, self.adapt.rate_time_s, self.adapt.warmup,
-                                              self.adapt.outlier, self.adapt.noise_std, slip_max=self.adapt.slide_min)
+                                              self.adapt.outlier, self.adapt.noise_std, slip_max=self.adapt.slide_min,
+                                              window=self.adapt.rate_window, delay_ticks=self.adapt.rate_delay_ticks)
         self._last: tuple | None = None
+        self._pending: tuple | None = None  # the last period, not learnt yet
         self.c_history: list = []
         self.mu_p_history: list = []
 
@@ -312,7 +320,7 @@ class AdaptiveController:
         estimate of c stays (the same object); the model's error per push starts again at zero: it
         was learnt at another contact point and push (a face-switching run on MuJoCo lost the
         contact on 8 of 36 runs pushing on with the last push's error)."""
-        self._last = None
+        self._last = self._pending = None
         if self.observer is not None:
             self.observer.reset()
             self.inner.set_disturbance(self.observer.D)
@@ -323,20 +331,36 @@ class AdaptiveController:
         return self.estimator.model if self.estimator.confident else self.slider
 
     def control(self, x0, Xs, Us):
-        if self._last is not None:
-            est = self.estimator
-            if self.observer is not None:  # with the c the MPC used over that period
-                self.inner.set_disturbance(self.observer.update(self._last[0], self._last[1], x0))
-            est.update(self._last[0], self._last[1], x0)
-            m = self.inner.slider
-            # a change below 1e-4 (relative) moves no input measurably: the linearisation is not redone
-            if abs(est.c / m.c - 1.0) > 1e-4 or abs(est.mu_p - m.mu_p) > 1e-4 * m.mu_p:
-                self.inner.set_model(est.model)
+        """The input for the measured state x0, with the estimates learnt from every period before
+        the last one; the last period (the one that ended at x0) is learnt by ``learn``, after the
+        input is out (the caller's idle time; acados' real-time iteration splits its tick the same
+        way), or here before the next solve if the caller does not."""
+        self.learn()
         res = self.inner.control(x0, Xs, Us)
-        self._last = (np.array(x0, float), np.array(res.u, float))
+        x0 = np.array(x0, float)
+        if self._last is not None:
+            self._pending = (self._last[0], self._last[1], x0)
+        self._last = (x0, np.array(res.u, float))
         self.c_history.append(self.estimator.c)
         self.mu_p_history.append(self.estimator.mu_p)
         return res
+
+    def learn(self) -> None:
+        """Learn from the last period (its measured start, its input, its measured end), for the
+        next tick's input; nothing when there is nothing new.  Off the latency path: call it after
+        the input is sent."""
+        if self._pending is None:
+            return
+        x_prev, u_prev, x_now = self._pending
+        self._pending = None
+        est = self.estimator
+        if self.observer is not None:  # with the c the MPC used over that period
+            self.inner.set_disturbance(self.observer.update(x_prev, u_prev, x_now))
+        est.update(x_prev, u_prev, x_now)
+        m = self.inner.slider
+        # a change below 1e-4 (relative) moves no input measurably: the linearisation is not redone
+        if abs(est.c / m.c - 1.0) > 1e-4 or abs(est.mu_p - m.mu_p) > 1e-4 * m.mu_p:
+            self.inner.set_model(est.model)
 
     def report(self) -> dict:
         """For the summary: the model's c, the final estimate, and the samples used."""

@@ -36,6 +36,21 @@ contact);
 the first ``warmup`` periods of a push (its dynamic transient) too; D is bounded (``bound``).  The FOM adds R(theta) D phi to
 every mode's f over the horizon, in its value and in B (``HorizonData.set_disturbance``).
 
+Real sensors are noisy and real actuators late; three rules keep either from being learnt as an
+error of the model (with 0.3 mm / 0.3 deg of sensor noise and one tick of actuation delay, one
+period's samples made the line sweep's runs end up to 11 mm and 66 deg off: a delay-induced
+chatter in v_t, regressed on the input that was not yet applied, reads as a reversed turn per
+v_t):
+* a sample is the sum of ``window`` consecutive periods (5): the sensor's noise telescopes (the
+  sum of the differences is the difference of two readings) while the motion adds up, and a late
+  input's error enters only at the window's ends;
+* a period counts only if its input is within ``steady`` x v_n of the ``delay_ticks`` inputs
+  before it (2, 0.05): a plant that applies the input up to that late moved under the same one;
+* each row's weight is the inverse of its innovation's running variance over ``noise_time_s``
+  (2 s), never above ``1 / noise_std^2``: a noisy sensor makes the estimate lean on its prior.
+With them the noisy, late line sweep (24 runs, seed 11) succeeds 24 / 24 as without the estimate
+(3 / 12 before), and MuJoCo's circles stay below 0.7 mm RMS.
+
 Not done: offset-free MPC's target calculation (the nominal's inputs and heading moved to where
 the disturbed model follows the path, so that the cost does not trade a steady error against
 the steady input): tried, it made the MPC cut the push (v_n = 0 on a third of the ticks) on the
@@ -45,6 +60,7 @@ fraction of a millimetre.
 from __future__ import annotations
 
 import math
+from collections import deque
 
 import numpy as np
 
@@ -65,30 +81,36 @@ class PushErrorObserver:
     frame, e = D [v_n, v_t, v_n p_y].
 
     ``predict(x, u)``: the model's state one period h later; ``half_face`` [m]: b / 2 (p_y's scale
-    in the regressor); ``time_s``: the forgetting's memory; ``noise_std``: a period's residual
-    standard deviation in characteristic units (0.3 mm, 3 mrad at 0.03); ``prior_std``: the prior's
-    standard deviation of D's entries in per-metre-pushed units of the characteristic units (m/m
-    for position, 0.1 rad/m for the turn); ``asymmetry``: the ratio of the prior's standard deviation
-    for the entries a symmetric slider leaves at zero; ``min_push`` [m/s]: slower pushes are not
-    samples; ``bound``: |D| per entry in those units; ``slip_max`` [m]: a period whose contact
-    slides by more than this, measured or predicted, is not a sample.
+    in the regressor); ``time_s``: the forgetting's memory; ``noise_std``: the floor of a sample's
+    residual standard deviation in characteristic units (0.3 mm, 3 mrad at 0.03), the residual's
+    own running variance over ``noise_time_s`` above it; ``prior_std``: the prior's standard
+    deviation of D's entries in per-metre-pushed units of the characteristic units (m/m for
+    position, 0.1 rad/m for the turn); ``symmetry_std``: the same for the entries a symmetric
+    slider leaves at zero; ``min_push`` [m/s]: slower pushes are not samples; ``bound``: |D| per
+    entry in those units; ``slip_max`` [m]: a period whose contact slides by more than this,
+    measured or predicted, is not a sample; ``window`` [periods]: a sample is the sum of this many
+    consecutive periods' residuals and regressors; ``delay_ticks`` [periods] and ``steady``: a
+    period is a sample only if its input is within ``steady`` x v_n of each of the
+    ``delay_ticks`` inputs before it.
     """
 
     def __init__(self, predict, h: float, half_face: float, time_s: float = 0.5, warmup: int = 5,
                  outlier: float = 0.5, noise_std: float = 0.03, prior_std: float = 1.0, symmetry_std: float = 0.05,
-                 min_push: float = 0.005, bound: float = 5.0, slip_max: float = 2e-4):
+                 min_push: float = 0.005, bound: float = 5.0, slip_max: float = 2e-4, window: int = 5,
+                 delay_ticks: int = 2, steady: float = 0.05, noise_time_s: float = 2.0):
         self.predict, self.h = predict, check_positive("h", h)
         self.half_face = check_positive("half_face", half_face)
         self.forgetting = max(0.0, 1.0 - self.h / check_positive("time_s", time_s))
         self.warmup, self.outlier, self.min_push, self.bound = int(warmup), float(outlier), float(min_push), float(bound)
-        self.noise_w = 1.0 / check_positive("noise_std", noise_std) ** 2
+        self.noise_var = check_positive("noise_std", noise_std) ** 2
+        self.var_gain = min(1.0, self.h / check_positive("noise_time_s", noise_time_s))
         std = np.where(_SYMMETRIC_ZERO, check_positive("symmetry_std", symmetry_std), check_positive("prior_std", prior_std))
         self.prior = np.stack([np.diag(1.0 / std[i] ** 2) for i in range(3)])  # (row, 3, 3), normalised entries
-        self.info = self.prior.copy()
-        self.Dn = np.zeros((3, 3))  # normalised: residual units per (pushed length unit, ..., x p_y / half face)
         self.slip_max = check_positive("slip_max", slip_max)
-        self.warmup_left = self.warmup
+        self.window, self.delay_ticks = max(1, int(window)), max(0, int(delay_ticks))
+        self.steady = check_positive("steady", steady)
         self.samples = self.skipped = self.mode_mismatch = 0
+        self.reset()
 
     @property
     def D(self) -> np.ndarray:
@@ -111,38 +133,67 @@ class PushErrorObserver:
         slip = max(abs(x_now[3] - x_prev[3]), abs(pred[3] - x_prev[3]))
         return np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1], dth]) / _SCALE, float(slip)
 
+    def _steady(self, u) -> bool:
+        """The input is within ``steady`` x v_n of the ``delay_ticks`` inputs before it: a plant
+        that applies it up to that many periods late moved under (nearly) the same input."""
+        tol = self.steady * u[0]
+        return len(self._inputs) == self.delay_ticks and all(
+            abs(u[0] - q[0]) <= tol and abs(u[1] - q[1]) <= tol for q in self._inputs)
+
+    def _skip(self, restart: bool = False) -> np.ndarray:
+        self.skipped += 1
+        self._window.clear()  # the window holds consecutive periods only
+        if restart:  # no push: the next push starts with its transient and its own inputs
+            self.warmup_left = self.warmup
+            self._inputs.clear()
+        return self.D
+
     def update(self, x_prev, u_prev, x_now) -> np.ndarray:
         """One period's sample (measured state, applied input, measured state one period later);
         D after it."""
         x_prev, u_prev, x_now = (np.asarray(v, float) for v in (x_prev, u_prev, x_now))
         if u_prev.shape != (NU,) or x_prev.shape != (NX,) or x_now.shape != (NX,) or not u_prev[0] >= self.min_push:
-            self.warmup_left = self.warmup  # no push: the next push starts with its transient
-            self.skipped += 1
-            return self.D
+            return self._skip(restart=True)
+        steady = self._steady(u_prev)
+        self._inputs.append(u_prev)
         if self.warmup_left > 0:
             self.warmup_left -= 1
-            self.skipped += 1
-            return self.D
+            return self._skip()
+        if not steady:
+            return self._skip()
         r, slip = self.residual(x_prev, u_prev, x_now)
         phi = self.regressor(u_prev, x_prev[3])
         if not (np.all(np.isfinite(r)) and np.all(np.isfinite(phi))) or np.abs(r).max() > self.outlier:
-            self.skipped += 1
-            return self.D
+            return self._skip()
         if not slip <= self.slip_max:  # a sliding contact, in the plant or the model: not this error
             self.mode_mismatch += 1
+            return self._skip()
+        self._window.append((r, phi))
+        if len(self._window) < self.window:
             self.skipped += 1
             return self.D
-        lam, w = self.forgetting, self.noise_w
-        # all three rows at once; forgetting pulls the information back to the prior's, the estimate to 0
-        self.info = self.prior + lam * (self.info - self.prior) + w * np.outer(phi, phi)
+        # the window's sums: a sensor's noise telescopes (its mean over the window is the
+        # difference of two readings), and a late input's error only enters at the window's ends
+        r = sum(w[0] for w in self._window)
+        phi = sum(w[1] for w in self._window)
         e = r - self.Dn @ phi
-        rhs = w * e[:, None] * phi[None, :] - (1.0 - lam) * np.einsum("rij,rj->ri", self.prior, self.Dn)
+        # the innovation's running variance per row: a noisy or late sensor weighs less
+        self.var += self.var_gain * (e * e - self.var)
+        # overlapping windows count each period `window` times; each row weighs its own noise
+        w = 1.0 / (np.maximum(self.var, self.noise_var) * self.window)
+        lam = self.forgetting
+        # all three rows at once; forgetting pulls the information back to the prior's, the estimate to 0
+        self.info = self.prior + lam * (self.info - self.prior) + w[:, None, None] * np.outer(phi, phi)
+        rhs = w[:, None] * e[:, None] * phi[None, :] - (1.0 - lam) * np.einsum("rij,rj->ri", self.prior, self.Dn)
         self.Dn = np.clip(self.Dn + np.linalg.solve(self.info, rhs[..., None])[..., 0], -self.bound, self.bound)
         self.samples += 1
         return self.D
 
     def reset(self) -> None:
         """Forget the estimate."""
-        self.Dn = np.zeros((3, 3))
+        self.Dn = np.zeros((3, 3))  # normalised: residual units per (pushed length unit, ..., x p_y / half face)
         self.info = self.prior.copy()
+        self.var = np.full(3, self.noise_var)
         self.warmup_left = self.warmup
+        self._window = deque(maxlen=self.window)
+        self._inputs = deque(maxlen=self.delay_ticks)

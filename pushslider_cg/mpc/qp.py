@@ -81,6 +81,8 @@ class HorizonData:
         self._E = self.block("E").reshape(N, NX, NCONE)  # E[n, k, row]
         self._G = self.block("G").reshape(N, NCONE)
         self.disturbance = np.zeros((3, 3))  # the model's error per push (set_disturbance)
+        self._err = native.Buffered(model.push_error_horizon(N))  # its value and Jacobians (model.push_error)
+        self._err_X, self._err_U = self._err.arg_mat[0], self._err.arg_mat[1]
 
     def set_slider(self, slider: SliderParams) -> None:
         """The model's slider from the next ``fill`` on (its c, mu_p, a: e.g. an estimated c)."""
@@ -88,35 +90,26 @@ class HorizonData:
 
     def set_disturbance(self, D) -> None:
         """The model's error per push, added to every mode's f from the next ``fill`` on:
-        f += R(theta) D [v_n, v_t, v_n p_y] (rows along, across, turn in the slider's frame; the
-        position rows turned into the world by the step's heading), in its value at (u*, the
-        step's linearisation point) and in B; its change with the state over the horizon is
-        neglected.  D (3, 3), SI (``disturbance.PushErrorObserver.D`` estimates it: offset-free
-        MPC); zeros: the model alone."""
+        f += R(theta) D [v_n, v_t, v_n p_y] (``model.push_error``: rows along, across, turn in the
+        slider's frame, the position rows turned into the world by the step's heading), in value
+        and exact Jacobians at each step's linearisation point.  D (3, 3), SI
+        (``disturbance.PushErrorObserver.D`` estimates it: offset-free MPC); zeros: the model alone."""
         D = np.asarray(D, float)
         if D.shape != (3, 3) or not np.all(np.isfinite(D)):
             raise ValueError(f"the disturbance D is a 3 x 3 matrix of finite numbers, got {D!r}")
         self.disturbance = D.copy()
+        self._err.args[2][:] = D.ravel(order="F")
 
     def _add_disturbance(self) -> None:
-        D = self.disturbance
-        if not D.any():
+        if not self.disturbance.any():
             return
-        theta, py = self._X[2, :], self._X[3, :]  # step n's linearisation point (x0 for n = 0)
-        vn, vt = self._U[0, :], self._U[1, :]
-        c, s = np.cos(theta), np.sin(theta)
-        # in the slider's frame: the error at u* and its derivatives in v_n and v_t, rows (along, across, turn)
-        body = np.empty((3, 3, theta.size))  # (what, row, step)
-        body[0] = D[:, 0, None] * vn + D[:, 1, None] * vt + D[:, 2, None] * (vn * py)
-        body[1] = D[:, 0, None] + D[:, 2, None] * py
-        body[2] = D[:, 1, None]
-        world = np.empty_like(body)  # the position rows turned into the world by the step's heading
-        world[:, 0] = c * body[:, 0] - s * body[:, 1]
-        world[:, 1] = s * body[:, 0] + c * body[:, 1]
-        world[:, 2] = body[:, 2]
-        self._F[:, :, :3] += world[0].T[:, None, :]
-        self._B[:, :, 0, :3] += world[1].T[:, None, :]
-        self._B[:, :, 1, :3] += world[2].T[:, None, :]
+        self._err_X[:] = self._X
+        self._err_U[:] = self._U
+        g, A, B = self._err()
+        N = self.N  # the same error in every mode: broadcast over the modes
+        self._F += g.T[:, None, :]
+        self._A += A.reshape(NX, N, NX).transpose(1, 2, 0)[:, None]  # A[:, 4n + k] -> [n, k, r]
+        self._B += B.reshape(NX, N, NU).transpose(1, 2, 0)[:, None]
 
     def block(self, name: str) -> np.ndarray:
         """A view of one named block of the buffer."""
@@ -161,10 +154,10 @@ class HorizonData:
         self._X[3, 1:] += dp
         self._U[:] = Us
         self._lin()
+        self._add_disturbance()
         if dp != 0.0:  # back to deviations from the nominal: f(x_lin) + A (x_bar - dp e_p), h likewise
             self._F[1:] -= self._A[1:, :, 3, :] * dp
             self._G[1:] += self._E[1:, 3, :] * dp
-        self._add_disturbance()
         self.block("xbar0")[:] = x0 - Xs[:, 0]
         self.block("dxs")[:] = (Xs[:, 1:] - Xs[:, :-1]).ravel(order="F")
         self.block("us")[:] = Us.ravel(order="F")

@@ -113,6 +113,12 @@ class FaceController:
         out["faces"] = {str(k + 1): c.report() for k, c in self.controllers.items()}
         return out
 
+    def learn(self) -> None:
+        """The active face's controller learns from its last period (``AdaptiveController.learn``)."""
+        learn = getattr(self.controllers[self.contact.face], "learn", None)
+        if learn is not None:
+            learn()
+
     def control(self, x0, Xs, Us):
         if self.contact.command is not None:
             self._relocated = True

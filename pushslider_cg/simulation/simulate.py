@@ -29,6 +29,7 @@ class Tick:
     u_cmd: np.ndarray | None = None  # what the controller commanded, when disturbances are on
     nominal_s: float = 0.0  # time to make this tick's nominal (tracking, and any replan)
     face: int = 0  # the face the pusher is on (its index in the shape's faces; p_y is on it)
+    learn_s: float = 0.0  # the controller's learning after the input went out (``learn``), apart from tick_s
 
 
 # Why a run stopped: RunLog.stop_code (stable, for tables) and stop_reason (for people).
@@ -127,6 +128,7 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
     if hasattr(scenario, "prepare"):
         scenario.prepare(x)  # plan before the first tick
     log = RunLog(scenario.name)
+    learn = getattr(controller, "learn", None)  # an adapting controller's estimate update (adaptation.py)
     n_ticks = tick_count(scenario.duration, h)
     for k in range(n_ticks):
         t = k * h
@@ -160,11 +162,16 @@ def run_closed_loop(scenario, controller, plant: Plant, substeps: int = 10, prog
         t_plant = time.perf_counter()
         step = plant.step(x, u, h, substeps)
         log.plant_s.append(time.perf_counter() - t_plant)
+        learn_s = 0.0
+        if learn is not None:  # while the plant moves: off the measurement-to-input path
+            t_learn = time.perf_counter()
+            learn()
+            learn_s = time.perf_counter() - t_learn
         log.ticks.append(Tick(t, x.copy(), u.copy(), res.family or "fallback", step.mode, tick_s,
                               res.costs, res.fallback,
                               None if dist is None else np.array(x_meas, float),
                               None if dist is None else u_cmd.copy(), nominal_s,
-                              getattr(getattr(plant, "contact", None), "face", 0)))
+                              getattr(getattr(plant, "contact", None), "face", 0), learn_s))
         x = step.x
         if progress:
             progress(k + 1, n_ticks, t + h, x)
@@ -217,7 +224,8 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M
 
     log: the ``RunLog`` of ``run_closed_loop``; scenario: the scenario it ran; mode, solver:
     labels.  Common keys: stop_reason / stop_code, contact_lost, ticks, time_s (simulated, s),
-    tick_ms (controller time per tick: median, p95, max, ms), family_counts,
+    tick_ms (controller time per tick, measurement to input: median, p95, max, ms), learn_ms
+    (an adapting controller's estimate update after the input, the same percentiles), family_counts,
     plant_mode_counts, fallbacks, events, max_abs_p_y_m, success.  Line: final_error
     (x m, y m, theta_deg against the reference [v t, 0, 0, 0]), perturbed_at_s,
     settle_time_s (after the perturbation; None if it never settled or never happened),
@@ -237,6 +245,9 @@ def summarize(log: RunLog, scenario, mode: str, solver: str, settle_y=SETTLE_Y_M
         "events": [{"t": round(t, 4), "what": e} for t, e in log.events],
         "max_abs_p_y_m": _max_abs(xs[:, 3]),
     }
+    learn = log.array("learn_s") if log.ticks else np.zeros(0)
+    if learn.any():  # an adapting controller: its estimate's update, after the input went out
+        s["learn_ms"] = _percentiles(learn)
     if log.disturbance is not None:
         s["disturbance"] = log.disturbance
     if scenario.name == "line":

@@ -61,6 +61,7 @@ void pscg_fom_default_settings(pscg_fom_settings *s) {
   s->epsilon = PSCG_FOM_DEFAULT_EPSILON;
   for (i = 0; i < PSCG_NSLIDER; ++i) s->slider[i] = slider[i];
   s->n_threads = 1;
+  for (i = 0; i < 9; ++i) s->push_error[i] = 0.0;
 }
 
 
@@ -76,6 +77,8 @@ static int settings_ok(const pscg_fom_settings *s) {
   for (i = 0; i < PSCG_NSLIDER; ++i)
     if (!isfinite(s->slider[i]) || !(s->slider[i] > 0)) return 0;
   if (s->n_threads < 1 || s->n_threads > PSCG_FOM_NFAM) return 0;
+  for (i = 0; i < 9; ++i)
+    if (!isfinite(s->push_error[i])) return 0;
   return 1;
 }
 
@@ -94,6 +97,35 @@ static double pscg_nearest_branch(double theta, double ref) {
   const double two_pi = 6.283185307179586476925286766559;
   const double k = floor((theta - ref) / two_pi + 0.5);
   return k == 0.0 ? theta : theta - k * two_pi;
+}
+
+/* The model's error per push (settings.push_error) added to every mode's f, A and B at each
+ * step's linearisation point (qp.py HorizonData._add_disturbance; the generated pscg_push_error). */
+static int add_push_error(pscg_fom *c) {
+  const double *D = c->settings.push_error;
+  double *b = c->buf;
+  const double *arg[PSCG_PUSH_ERROR_SZ_ARG];
+  double *res[PSCG_PUSH_ERROR_SZ_RES];
+  double g[PSCG_NX], gA[PSCG_NX * PSCG_NX], gB[PSCG_NX * PSCG_NU], w[PSCG_PUSH_ERROR_SZ_W];
+  int n, j, k, r, any = 0;
+  for (k = 0; k < 9; ++k) any |= D[k] != 0.0;
+  if (!any) return PSCG_FOM_OK;
+  for (n = 0; n < N; ++n) {
+    arg[0] = c->X + NX * n;
+    arg[1] = c->U + NU * n;
+    arg[2] = D;
+    res[0] = g;
+    res[1] = gA; /* column-major 4 x 4: d g[r] / d x[k] at r + 4 k */
+    res[2] = gB; /* 4 x 2 */
+    if (pscg_push_error(arg, res, NULL, w, 0) != 0) return PSCG_FOM_EMODEL;
+    for (j = 0; j < PSCG_NMODES; ++j)
+      for (r = 0; r < NX; ++r) {
+        b[PSCG_FOM_OFF_F + (PSCG_NMODES * n + j) * NX + r] += g[r];
+        for (k = 0; k < NX; ++k) b[PSCG_FOM_OFF_A + (NX * PSCG_NMODES * n + NX * j + k) * NX + r] += gA[k * NX + r];
+        for (k = 0; k < NU; ++k) b[PSCG_FOM_OFF_B + (NU * PSCG_NMODES * n + NU * j + k) * NX + r] += gB[k * NX + r];
+      }
+  }
+  return PSCG_FOM_OK;
 }
 
 static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *Us) {
@@ -140,6 +172,7 @@ static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *U
     if (PSCG_FOM_LINEARIZE(arg, res, NULL, c->w, 0) != 0) return PSCG_FOM_EMODEL;
   }
 #endif
+  if (add_push_error(c) != PSCG_FOM_OK) return PSCG_FOM_EMODEL;
   if (dp != 0.0) /* back to deviations from the nominal: f(x_lin) - A dp e_p, G + E dp e_p */
     for (n = 1; n < N; ++n) {
       int j, r;

@@ -90,6 +90,10 @@ typedef struct {
   int n_threads;   /* threads solving the families, 1..PSCG_FOM_NFAM (1: serial, no thread
                     * started); read by pscg_fom_init only: pscg_fom_set_settings refuses
                     * another value */
+  double push_error[9]; /* the model's error per push D (3 x 3, column-major: rows along, across,
+                         * turn in the slider's frame, columns per v_n, v_t, v_n p_y), added to
+                         * every mode's x_dot as R(theta) D [v_n, v_t, v_n p_y] (offset-free MPC,
+                         * the generated pscg_push_error); all zeros: the model alone */
 } pscg_fom_settings;
 
 typedef struct {
