@@ -110,6 +110,27 @@ def bench_fom(name: str, make_ctrl, states, reps: int, warmup: int) -> tuple[lis
     return rows, u0
 
 
+def paired_ticks(make_plain, make_adapt, states, reps: int, warmup: int) -> dict:
+    """The adapting controller's tick against the plain one's on the same replayed ticks, the two
+    interleaved tick by tick (which runs first alternates), so that the machine's drifts hit both:
+    the medians' ratio and the per-tick ratios' median.  The adapting one learns after each tick,
+    untimed (its ``learn`` row in ``bench_fom`` times that)."""
+    plain, adapt = make_plain(), make_adapt()
+    tp, ta = [], []
+    for rep in range(reps):
+        for i, (x0, Xs, Us) in enumerate(states):
+            order = ((plain, tp), (adapt, ta)) if (i + rep) % 2 == 0 else ((adapt, ta), (plain, tp))
+            for ctrl, rec in order:
+                dt = _timed(lambda ctrl=ctrl: ctrl.control(x0, Xs, Us))[0]
+                if rep > 0 or i >= warmup:
+                    rec.append(dt)
+            adapt.learn()
+    tp, ta = np.array(tp), np.array(ta)
+    return {"a": "fom-osqp-adapt", "b": "fom-osqp", "ticks": int(tp.size),
+            "median_ratio": float(np.median(ta) / np.median(tp)), "p95_ratio": float(np.percentile(ta, 95) / np.percentile(tp, 95)),
+            "per_tick_ratio_p50": float(np.median(ta / tp)), "median_diff_us": float(np.median(ta - tp) * 1e6)}
+
+
 def reference_tick(slider: SliderParams, settings: MPCSettings):
     """The straightforward tick: plain casadi.Function calls, QPs set up from scratch."""
     from .dynamics import model
@@ -296,12 +317,18 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
             progress(f"[{sc}] timing fom-{label} ...")
             r = reps if solver != "clarabel" else 1
             make = (lambda st=st: FOMController(slider, st)) if solver != "osqp-adapt" else (
-                lambda st=st: AdaptiveController(FOMController(slider, st)))  # the run's default: c estimated
+                lambda st=st: AdaptiveController(FOMController(slider, st)))  # the run's default adaptation
             rows, u0s[label] = bench_fom(f"fom-{label}", make, states, r, warmup)
             for row in rows:
                 row["scenario"] = sc
                 row["period_multiple"] = row["median_us"] * 1e-6 / settings.h if row["part"] == "tick" else None
             out["results"] += rows
+        if "osqp" in solvers and "osqp-adapt" in solvers:
+            progress(f"[{sc}] timing fom-osqp-adapt against fom-osqp, tick by tick ...")
+            out.setdefault("paired", []).append(
+                {"scenario": sc, **paired_ticks(lambda: FOMController(slider, settings),
+                                                lambda: AdaptiveController(FOMController(slider, settings)),
+                                                states, reps, warmup)})
         progress(f"[{sc}] timing the reference tick on {min(ref_ticks, len(states))} ticks ...")
         ref = reference_tick(slider, settings)
         picks = np.linspace(min(warmup, len(states) - 1), len(states) - 1, min(ref_ticks, len(states))).astype(int)
@@ -426,6 +453,10 @@ def format_table(out: dict) -> str:
                          f"{a['p95_us'] / b['p95_us']:.3f})"
                          + (f"; their learning, after the input is out, median {learn['median_us']:.0f} us, "
                             f"p95 {learn['p95_us']:.0f} us" if learn else ""))
+    for p in out.get("paired", []):
+        lines.append(f"{p['scenario']}: paired, tick by tick: {p['a']} / {p['b']} medians {p['median_ratio']:.3f}, "
+                     f"p95 {p['p95_ratio']:.3f}, per-tick ratio p50 {p['per_tick_ratio_p50']:.3f} "
+                     f"(difference p50 {p['median_diff_us']:+.1f} us over {p['ticks']} ticks)")
     for r in out["ratios"]:
         k = r["speedup_vs_reference_median"]
         lines.append(f"{r['scenario']}: {r['name']} tick is "

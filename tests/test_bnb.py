@@ -21,6 +21,7 @@ from conftest import line_nominal
 from pushslider_cg.miqp import bnb
 from pushslider_cg.mpc.families import k_step_families, paper_families
 from pushslider_cg.mpc.fom import FOMController
+from pushslider_cg.mpc.qp import QPTemplate, parse_schedule
 from pushslider_cg.miqp import MIQPController, MIQPSettings
 from pushslider_cg.dynamics.model import MODES, NMODES
 from pushslider_cg.dynamics.params import MPCSettings
@@ -250,3 +251,57 @@ def test_bounds_prune_the_tree():
         fom.prepare(x0, Xs, Us)
         r = solver.solve(paper_families(N))
         assert r.status == "optimal" and r.nodes < 60 and r.leaves < 30, (r.nodes, r.leaves)
+
+
+def test_at_its_deadline_the_search_returns_the_best_point_it_has():
+    """time_limit_s is a deadline for the whole search, every QP in it included: a deadline
+    already past leaves the first seed's point (not proven; the QPs that look for a first point
+    are not cut, or the tick would fall back on the FOM), one seed QP and its cut re-solve;
+    a later deadline, the search proven as without one."""
+    import time
+
+    N = 12
+    s, fom, solver = _setup(N, (1,) * N)
+    x0, Xs, Us = _states(31, 1, N, scale=2.0)[0]
+    fom.prepare(x0, Xs, Us)
+    seeds = paper_families(N)
+    res = solver.solve(seeds, deadline=time.perf_counter())
+    assert res.status == "limit" and res.ok and res.nodes <= 2, res
+    first = next(iter(seeds.values()))
+    assert tuple(res.schedule) == tuple(parse_schedule(first, N))
+    full = bnb.BnBSolver(s, fom.data, (1,) * N).solve(seeds)
+    assert full.status == "optimal" and full.cost <= res.cost * (1 + 1e-9)
+    search = bnb.BnBSolver(s, fom.data, (1,) * N)
+    d = time.perf_counter() + 60.0
+    later = search.solve(seeds, deadline=d)
+    assert later.status == "optimal" and later.cost == pytest.approx(full.cost, rel=1e-9)
+    # every QP solver the search used after its first point had the deadline
+    used = [q.solver for q in list(search._leaf_cache.values()) + list(getattr(search, "_leaves", {}).values())
+            if getattr(q, "solver", None) is not None] + [getattr(search, "_usolver", None)]
+    used = [u for u in used if u is not None and hasattr(u, "deadline")]
+    assert used and any(u.deadline == d for u in used) and all(u.deadline in (d, None) for u in used)
+
+
+def test_a_qp_at_its_deadline_stops_at_once():
+    """ScaledOSQP gives OSQP what is left of the deadline: a QP that needs hundreds of iterations
+    returns after a few once the deadline has passed (status failed, its bound still certified)."""
+    import time
+
+    N = 12
+    s, fom, search = _setup(N, (1,) * N)
+    x0, Xs, Us = _states(31, 1, N, scale=2.0)[0]
+    fom.prepare(x0, Xs, Us)
+    t = QPTemplate(parse_schedule(next(iter(paper_families(N).values())), N), s, fom.data)
+    t.update(fom.data)
+    search.solve(paper_families(N))  # this tick's column box (reach_box)
+    leaf = bnb._Leaf(t)
+    q = bnb._solver_for(leaf)
+    lo, hi = search.col_box(leaf)
+    free = q.refine(lo, hi)
+    assert free.status == "optimal" and free.iterations > 50
+    q2 = bnb._solver_for(bnb._Leaf(t))
+    q2.deadline = time.perf_counter() - 1.0
+    cut = q2.refine(lo, hi)  # and no Clarabel after it: the deadline has passed
+    assert cut.status == "failed" and cut.iterations < 0.2 * free.iterations and cut.lb <= free.cost
+    q2.deadline = None  # no deadline: OSQP's time limit lifted again
+    assert q2.refine(lo, hi).status == "optimal"

@@ -63,6 +63,7 @@ and the tick is "limit" with gap (J_inc - least open bound) / J_inc.
 """
 from __future__ import annotations
 
+import collections
 import heapq
 import itertools
 import time
@@ -224,6 +225,8 @@ class BnBSolver:
         self._tick = 0
         self.last_schedule: tuple | None = None  # block modes of the last optimum (for the shifted seed)
         self._deadline: float | None = None
+        self._no_point = True  # this tick's search has no feasible point yet
+        self._leaf_setups = collections.deque(maxlen=8)  # the last new leaves' setup times (s): 6-20 ms
 
     # ------------------------------------------------------------ per tick numbers
     def _fill(self):
@@ -266,8 +269,10 @@ class BnBSolver:
         lo, hi = self.col_box(q)
         return self._refine_or_solve(s, lo, hi, refine)
 
-    @staticmethod
-    def _refine_or_solve(s, lo, hi, refine):
+    def _refine_or_solve(self, s, lo, hi, refine):
+        # no QP runs past the tick's deadline, but those that look for the tick's first point
+        # (without one the tick falls back on the FOM, which costs as much)
+        s.deadline = None if self._no_point else self._deadline
         if refine is True:
             return s.refine(lo, hi)
         if refine:
@@ -292,9 +297,11 @@ class BnBSolver:
         with its weights fixed), kept across ticks for the schedules met (LEAF_CACHE)."""
         q = self._leaf_cache.pop(key, None)
         if q is None:
+            t0 = time.perf_counter()
             q = _Leaf(QPTemplate(expand(key, self.blocks), self.settings, self.data))
             q.solver = _solver_for(q)
             q.tick = -1
+            self._leaf_setups.append(time.perf_counter() - t0)  # the recent ones' (_leaf_fits)
         self._leaf_cache[key] = q  # most recent last
         while len(self._leaf_cache) > LEAF_CACHE:
             self._leaf_cache.pop(next(iter(self._leaf_cache)))
@@ -304,12 +311,31 @@ class BnBSolver:
             q.tick = self._tick
         return self._refine_or_solve(q.solver, self.zlo, self.zhi, refine)
 
+    def _left(self) -> float | None:
+        return None if self._deadline is None else self._deadline - time.perf_counter()
+
+    def _leaf_fits(self, key) -> bool:
+        """Is there time before the deadline for this leaf: a schedule met for the first time is set
+        up first (a QPTemplate and an OSQP factorisation, not covered by OSQP's time limit)."""
+        left = self._left()
+        if left is None or self.engine == "small" or key in self._leaf_cache:
+            return True
+        return left > max(self._leaf_setups, default=0.0)
+
+    def _relaxation_time(self) -> float | None:
+        """Clarabel's time limit for a relaxation: what is left of the deadline after its setup."""
+        left = self._left()
+        if left is None or self._no_point:
+            return None if left is None else max(left, 1e-4)
+        return max(left - max(self._persp.setups, default=0.0), 1e-4)
+
+    def _relaxation_fits(self) -> bool:
+        """Is there time before the deadline for one relaxation's setup (its Clarabel time limit
+        covers the iterations only; the recent ones' setups measured, 5-10 ms for N = 35)?"""
+        left = self._left()
+        return left is None or self._no_point or left > max(getattr(self._persp, "setups", ()), default=0.0)
+
     def _qp(self, key, leaf, warm=None, refine=False) -> QPOut:
-        if self._deadline is not None:  # one QP may not run past the tick's time limit
-            left = max(self._deadline - time.perf_counter(), 1e-4)
-            s = self._usolver if self.engine == "universal" else None
-            if s is not None:
-                s.solver.update_settings(time_limit=left)
         if self.engine == "small":
             return self._solve_small(key, leaf, refine)
         if leaf:
@@ -345,20 +371,22 @@ class BnBSolver:
             sets = [allowed_modes(k) for k in key]
             free = [b for b in range(self.nb) if len(sets[b]) > 1]
             if not free:
-                leaf(tuple(st[0] for st in sets))
+                leaf(tuple(st[0] for st in sets), node_lb=lb)
                 continue
-            if over_limit():
+            if over_limit() or not self._relaxation_fits():
                 heapq.heappush(heap, (lb, negd, next(counter), key, None))
                 return True
-            left = None if self._deadline is None else self._deadline - time.perf_counter()
             out = None
             if far:  # a deviation from a near-tight incumbent: usually far above it, loosely
-                out = self._persp.solve(key, lo, hi, inc[0], left, tol=LOOSE_TOL)
+                out = self._persp.solve(key, lo, hi, inc[0], self._relaxation_time(), tol=LOOSE_TOL)
                 stats["nodes"] += 1
                 if max(lb, out.lb) < threshold() and out.status != "infeasible":
                     out = None  # not pruned: the branching needs the tight point
             if out is None:
-                out = self._persp.solve(key, lo, hi, inc[0], left)
+                if not self._relaxation_fits():
+                    heapq.heappush(heap, (lb, negd, next(counter), key, None))
+                    return True
+                out = self._persp.solve(key, lo, hi, inc[0], self._relaxation_time())
                 stats["nodes"] += 1
             clb = max(lb, out.lb)
             if out.status == "infeasible" or clb >= threshold():
@@ -373,7 +401,7 @@ class BnBSolver:
                     # the relaxation sits on a schedule (or the root: its rounding), an incumbent
                     rounded = tuple(st[0] if len(st) == 1 else int(np.argmax(lam[b])) for b, st in enumerate(sets))
                     if fs_ok[rounded[0]]:
-                        leaf(rounded)
+                        leaf(rounded, node_lb=lb)
                     if clb >= threshold():
                         continue
             for ch, far in self._children(key, sets, free, frac, lam, inc[2], fs_ok, stats):
@@ -425,13 +453,15 @@ class BnBSolver:
                 out.append((tuple(ch), False))
         return out
 
-    def solve(self, seeds: dict | None = None, refine_final: bool = True) -> BnBResult:
+    def solve(self, seeds: dict | None = None, refine_final: bool = True, deadline: float | None = None) -> BnBResult:
         """Seeds: {label: schedule (mode per step)}; those not constant over the blocks are
         ignored.  The previous optimum, shifted by one step, is added.  refine_final: re-solve
         every new incumbent's QP at eps 1e-9 at once (its cost, which prunes, and the plan
-        exact to ~1e-9); False only for experiments."""
+        exact to ~1e-9); False only for experiments.  deadline: the ``time.perf_counter()`` by
+        which the search returns, every QP in it included (default: ``time_limit_s`` from now);
+        at it the best point so far is returned with status "limit"."""
         t0 = time.perf_counter()
-        deadline = t0 + self.time_limit_s
+        deadline = t0 + self.time_limit_s if deadline is None else float(deadline)
         self._deadline = deadline
         self._tick += 1
         self._fs_group.update(self.data)
@@ -445,7 +475,7 @@ class BnBSolver:
             self._usolver.update(Ax=q.Ax, l=q.l, u=q.u)
             if self._persp is not None:
                 self._persp.new_tick()
-        stats = {"nodes": 0, "leaves": 0, "fs": 0, "refined": 0}
+        stats = {"nodes": 0, "leaves": 0, "fs": 0, "refined": 0, "cut": False, "cut_lb": np.inf}
         inc = [np.inf, None, None]  # cost, z, block modes
         leaf_lb: dict = {}  # block modes -> certified bound of the leaf (inf: infeasible)
         seed_costs = {}
@@ -453,17 +483,24 @@ class BnBSolver:
         def over_limit():
             return stats["nodes"] >= self.node_limit or time.perf_counter() > deadline
 
+        self._no_point = True
+
         def take(bm, out):
             if out.status == "optimal" and out.cost < inc[0]:
                 inc[:] = [out.cost, out.z[: (NX + NU) * self.N].copy(), bm]
+                self._no_point = False
             leaf_lb[bm] = out.lb
 
-        def leaf(bm, warm=None) -> float:
+        def leaf(bm, warm=None, node_lb=0.0) -> float:
             if bm in leaf_lb:
                 return leaf_lb[bm]
             if not fs_ok[bm[0]]:
                 stats["fs"] += 1
                 leaf_lb[bm] = np.inf
+                return np.inf
+            if not self._no_point and (over_limit() or not self._leaf_fits(bm)):
+                stats["cut"] = True  # at the deadline with a point: this leaf stays unknown,
+                stats["cut_lb"] = min(stats["cut_lb"], node_lb)  # bounded by its node's bound only
                 return np.inf
             out = self._qp(bm, True, warm)
             stats["nodes"] += 1
@@ -478,9 +515,12 @@ class BnBSolver:
             if refine_final and out.status == "optimal" and out.cost < inc[0]:
                 # a new incumbent: its cost prunes, so it must be exact (the first solve's point
                 # is feasible only to eps 1e-4 and its cost may lie below the optimum)
+                first = out
                 out = self._qp(bm, True, refine=True)
                 stats["nodes"] += 1
                 stats["refined"] += 1
+                if out.status != "optimal" and over_limit():
+                    out = first  # the deadline cut the refinement: the eps 1e-4 point, not proven
             take(bm, out)
             return out.cost if out.status == "optimal" else np.inf
 
@@ -490,7 +530,11 @@ class BnBSolver:
             if sh is not None:  # after it rarely improve on it (each improvement is re-solved)
                 seed_list["shifted"] = expand(sh, self.blocks)
         seed_list.update({k: v for k, v in (seeds or {}).items() if k != "shifted"})
+        seeds_cut = False
         for label, s in seed_list.items():
+            if inc[1] is not None and over_limit():  # at the deadline with a point: no more seeds
+                seeds_cut = True
+                break
             bm = to_blocks(tuple(int(MODES.index(m)) if isinstance(m, str) else int(m) for m in s), self.blocks)
             if bm is not None:
                 seed_costs[label] = leaf(bm)
@@ -500,10 +544,11 @@ class BnBSolver:
 
         counter = itertools.count()
         heap = [(0.0, 0, next(counter), (), None)]  # (bound, -depth, tie, prefix in branching order, warm)
-        limited = False
+        limited = seeds_cut or over_limit()
         if self._persp is not None:
             heap = [(0.0, 0, next(counter), (None,) * self.nb, None)]  # (bound, -depth, tie, key, -)
-            limited = self._perspective_search(heap, counter, leaf, threshold, over_limit, fs_ok, stats, inc)
+            if not limited:
+                limited = self._perspective_search(heap, counter, leaf, threshold, over_limit, fs_ok, stats, inc)
         while heap and not limited and self._persp is None:
             lb, negd, _, pre, warm = heapq.heappop(heap)
             if lb >= threshold():
@@ -526,7 +571,7 @@ class BnBSolver:
                     limited = True
                     continue
                 if len(ch) == self.nb:
-                    leaf(key, warm)
+                    leaf(key, warm, node_lb=lb)
                     continue
                 if self._skip_relaxation(key, inc[2]):
                     # its bound cannot prune it (it holds the incumbent) or it costs about as
@@ -562,10 +607,11 @@ class BnBSolver:
                 if out.status == "optimal" and out.cost < inc[0] and out.lb < out.cost * (1 - 1e-9):
                     out = self._qp(bm, True, refine=True)  # a new incumbent: exact
                 take(bm, out)
+        limited = limited or stats["cut"]
         dt = time.perf_counter() - t0
         thr = threshold()
-        open_lb = min([h[0] for h in heap if h[0] < thr] + [v for k, v in leaf_lb.items() if k != inc[2] and v < thr],
-                      default=np.inf)
+        open_lb = min([h[0] for h in heap if h[0] < thr] + [v for k, v in leaf_lb.items() if k != inc[2] and v < thr]
+                      + [stats["cut_lb"]], default=np.inf)
         if inc[1] is None:
             status = "limit" if limited or open_lb < np.inf else "infeasible"
             return BnBResult(status, np.nan, None, None, open_lb, np.nan, stats["nodes"], stats["leaves"], dt,

@@ -2,6 +2,7 @@
 mode schedules (bnb) or the big-M MIQP through Bonmin (bonmin), the FOM its seed and fallback."""
 from __future__ import annotations
 
+import time
 
 import numpy as np
 
@@ -16,6 +17,9 @@ from .bonmin import MIQPProblem, MIQPSolution, require_bonmin
 from .settings import MIQPSettings
 
 TRIVIAL_COST = 1e-12  # a FOM cost this small is optimal to this absolute tolerance (J >= 0)
+# bnb: the search stops this long before the tick's deadline, for the bookkeeping after it (the
+# result, the plan's unpacking, outside the search: 0.6-0.7 ms measured on N = 35) and one QP's last iteration
+BOOKKEEPING_S = 1.5e-3
 
 
 class MIQPController:
@@ -171,12 +175,15 @@ class MIQPController:
         return solver.solve(), t
 
     def control(self, x0, Xs, Us) -> ControlResult:
-        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N)."""
+        """One tick: measured state x0, nominal states Xs (4, N+1), nominal inputs Us (2, N).
+        With bnb, ``time_limit_s`` is the tick's deadline, counted from this call (the checks, the
+        linearisation, the search and its QPs, the bookkeeping)."""
+        t_start = time.perf_counter()
         N = self.settings.N
         x0, Xs, Us = self._check(x0, Xs, Us)
         self.ticks += 1
         if self.bnb is not None:
-            return self._control_bnb(x0, Xs, Us)
+            return self._control_bnb(x0, Xs, Us, t_start + self.miqp.time_limit_s - BOOKKEEPING_S)
         fom_res = self.fom.control(x0, Xs, Us)  # fills self.data
         sol = self.solve_miqp(fom_res)
         self.last = sol
@@ -206,11 +213,12 @@ class MIQPController:
                              statuses=statuses, solve_times_s=times, iterations=iters,
                              x_bar=x_bar, u_bar=u_bar, u_plan=u_plan)
 
-    def _control_bnb(self, x0, Xs, Us) -> ControlResult:
-        """One tick by branch and bound (``bnb.py``); the FOM only when it finds no point."""
+    def _control_bnb(self, x0, Xs, Us, deadline: float) -> ControlResult:
+        """One tick by branch and bound (``bnb.py``) by ``deadline`` (``time.perf_counter()``); the FOM
+        only when it finds no point."""
         N = self.settings.N
         self.fom.prepare(x0, Xs, Us)
-        res = self.bnb.solve(self.fom.families)
+        res = self.bnb.solve(self.fom.families, deadline=deadline)
         self.last_bnb = res
         if res.status == "optimal":
             self.miqp_proven += 1

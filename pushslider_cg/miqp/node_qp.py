@@ -5,6 +5,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import time
+
 import numpy as np
 import osqp
 import scipy.sparse as sp
@@ -324,6 +326,8 @@ class ScaledOSQP:
                                     shape=A.shape).T.tocsr().data.astype(np.intp)
         self.lh, self.uh = self.rf * l, self.rf * u
         self.eps, self.max_iter = eps, max_iter
+        self.deadline: float | None = None  # time.perf_counter() by which every solve returns (the tick's)
+        self._time_limited = False
         self.solver = osqp.OSQP()
         self.solver.setup(P=sp.diags(self.Ph, format="csc"), q=np.zeros(A.shape[1]), A=self.Ah, l=self.lh,
                           u=self.uh, eps_abs=eps, eps_rel=eps, max_iter=max_iter, polishing=False, scaling=0,
@@ -361,7 +365,14 @@ class ScaledOSQP:
 
     def solve(self, col_lo, col_hi) -> QPOut:
         """Solve; col_lo / col_hi: the column box (original units), finite.  The bound comes
-        from whatever multiplier OSQP ends with (valid for any y), also at max_iter."""
+        from whatever multiplier OSQP ends with (valid for any y), also at max_iter and at the
+        deadline (``deadline``: OSQP's time limit is what is left of it)."""
+        if self.deadline is not None:
+            self.solver.update_settings(time_limit=max(self.deadline - time.perf_counter(), 1e-5))
+            self._time_limited = True
+        elif self._time_limited:
+            self.solver.update_settings(time_limit=1e10)  # OSQP's default: none
+            self._time_limited = False
         res = self.solver.solve(raise_error=False)
         while interrupted(res.info.status_val):  # Ctrl-C: KeyboardInterrupt (or solved again in a
             res = self.solver.solve(raise_error=False)  # process that ignores it); never used
@@ -388,7 +399,7 @@ class ScaledOSQP:
             out = self.solve(col_lo, col_hi)
         finally:
             self.solver.update_settings(eps_abs=self.eps, eps_rel=self.eps, max_iter=self.max_iter)
-        if out.status == "failed":
+        if out.status == "failed" and (self.deadline is None or time.perf_counter() < self.deadline):
             out2 = self.clarabel(col_lo, col_hi)
             if out2.status != "failed":
                 out2.iterations += out.iterations
@@ -408,6 +419,8 @@ class ScaledOSQP:
         cones = [clarabel.ZeroConeT(int(eq.sum())), clarabel.NonnegativeConeT(int(up.sum() + lw.sum()))]
         st = clarabel.DefaultSettings()
         st.verbose = False
+        if self.deadline is not None:
+            st.time_limit = max(self.deadline - time.perf_counter(), 1e-5)
         sol = clarabel.DefaultSolver(sp.diags(self.Ph, format="csc"), np.zeros(A.shape[1]), Acl, b, cones, st).solve()
         lo, hi = col_lo / self.cf, col_hi / self.cf
         zc = np.array(sol.z)

@@ -33,6 +33,7 @@ Clarabel stops "almost solved") below the relaxation's optimum (tests/test_persp
 """
 from __future__ import annotations
 
+import collections
 import time
 from dataclasses import dataclass
 
@@ -82,6 +83,8 @@ class PerspectiveRelaxation:
 
     def __init__(self, q, s):
         self.q, self.s = q, s
+        self.setups = collections.deque(maxlen=8)  # the last solves' setup times (s), beyond Clarabel's limit
+        self.solve_s = 0.0
         agg = q.copy_of
         self.groups = []  # (block, mode, copy columns, their aggregate columns)
         for (n, j), (b, cols) in sorted(q.copy_groups.items()):
@@ -234,6 +237,8 @@ class PerspectiveRelaxation:
             st.time_limit = max(float(time_limit_s), 1e-4)
         sol = clarabel.DefaultSolver(Pm, qvec, Acl, bcl, cones, st).solve()
         it, status = int(sol.iterations), sol.status
+        self.solve_s = float(sol.solve_time)
+        self.setups.append(max(0.0, time.perf_counter() - t0 - self.solve_s))  # what its time limit does not cover
         # the column box of the kept columns (scaled), the t's in [0, T]
         lo_all = np.concatenate([col_lo / s.cf, np.zeros(self.ng)])
         hi_all = np.concatenate([col_hi / s.cf, np.full(self.ng, T / c_unit if np.isfinite(T) else 1e12)])

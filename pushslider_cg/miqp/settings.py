@@ -41,9 +41,11 @@ class MIQPSettings:
        counts as limited (``miqp_limited``), with its certified optimality gap.
     gap_rel: bnb: the relative optimality tolerance of "proven" (a node is pruned when its
        certified bound is >= J_inc (1 - gap_rel)).
-    time_limit_s: the time limit per solve: bnb's wall clock (then as node_limit), Bonmin's
-       own CPU clock (with no feasible point by then the tick applies the FOM solution,
-       counted in miqp_fallbacks).
+    time_limit_s: bnb: the tick's deadline, wall clock from the controller's call (the
+       linearisation, the search and every QP in it, the bookkeeping): at it the best point so
+       far is applied (as node_limit), and a new incumbent whose exact re-solve the deadline
+       cut keeps its eps 1e-4 point; Bonmin: its own CPU clock per solve (with no feasible
+       point by then the tick applies the FOM solution, counted in miqp_fallbacks).
     algorithm: Bonmin's algorithm; B-BB (NLP-based branch and bound) is exact.
     fom_cutoff: pass the best paper-family FOM cost J_F (Clarabel) as Bonmin's cutoff
        J_F (1 + cutoff_rel) and tighten the variable box to J <= that level: every
