@@ -160,7 +160,7 @@ def test_the_miqp_clips_a_branch_and_bound_answer_outside_the_bounds():
     ctrl = MIQPController(settings=S, miqp=MIQPSettings(N=N, node_limit=20))
     Xs, Us = line_nominal(0.0, N, H)
     real = ctrl.bnb.solve
-    ctrl.bnb.solve = lambda families: dataclasses.replace(real(families), z=z_with_u0([1e6, -1e6]))
+    ctrl.bnb.solve = lambda families, **kw: dataclasses.replace(real(families, **kw), z=z_with_u0([1e6, -1e6]))
     res = ctrl.control([0, 0, 0, 0], Xs, Us)
     assert res.fallback is None and res.u.tolist() == [S.v_n_max, -S.v_t_max]
 
