@@ -226,16 +226,21 @@ def closed_loop_track(plant, adapt):
 @pytest.mark.slow
 def test_the_observer_removes_the_offset_of_an_injected_motion_error():
     """The circle on the model's plant with the turn per v_t ~20 % weaker and a sideways drift: the
-    MPC without integral action keeps an offset (RMS 3.07 mm after 2 s), with the observer 0.69 mm.
-    (Where the plant turns more than the model, -3 rad/m, the observer gains little, 2.02 -> 1.93
-    mm: the nominal's heading cannot be followed with its path and the cost's heading weight keeps
-    the slider beside the path; the target calculation that would move the nominal is not done.)"""
+    MPC without integral action keeps an offset (RMS 3.07 mm after 2 s), with the observer 1.25 mm
+    at the default tolerance of 2 ticks of actuation delay, 0.83 mm with none tolerated
+    (``rate_delay_ticks = 0``: the periods whose input just changed, the ones that tell the columns
+    of D apart on a steady circle, are samples too; measured).  (Where the plant turns more than
+    the model, -3 rad/m, the observer gains little: the nominal's heading cannot be followed with
+    its path and the cost's heading weight keeps the slider beside the path; the target
+    calculation that would move the nominal is not done.)"""
     model = ps.SliderParams()
     plant = DriftPlant(model, [[0.0, 0.0, 0.0], [0.0, 0.1, 0.0], [0.0, 3.0, 0.0]])
     off = closed_loop_track(plant, {"estimate_rate": False})
     on = closed_loop_track(plant, {"estimate_rate": True})
+    prompt = closed_loop_track(plant, {"estimate_rate": True, "rate_delay_ticks": 0})
     assert off["rms_m"] > 2.5e-3, off
-    assert on["rms_m"] < 1.0e-3 and on["max_m"] < 2.5e-3, on
+    assert on["rms_m"] < 1.5e-3 and on["max_m"] < 3.0e-3, on
+    assert prompt["rms_m"] < 1.0e-3 and prompt["max_m"] < 2.5e-3, prompt
 
 
 def late_pushes(plant, n, chatter):

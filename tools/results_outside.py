@@ -59,9 +59,15 @@ def one_identified(task):
     from pushslider_cg.simulation.plants import make_plant
     from pushslider_cg.simulation.simulate import run_closed_loop, summarize
 
+    from pushslider_cg.planning.planner import PlanningError
+
     cfg = config.RunConfig(scenario_name=scenario, plant=dict(PLANTS[plant_name]), model={"c": c},
                            scenario=dict(SCENARIOS[scenario])).validate()
-    return _row(cfg, scenario, plant_name, True, True, run_closed_loop, summarize, make_plant, config)
+    try:
+        return _row(cfg, scenario, plant_name, True, True, run_closed_loop, summarize, make_plant, config)
+    except PlanningError as e:  # the run command refuses it the same way (one line, exit 2)
+        return {"scenario": scenario, "plant": plant_name, "adapt": True, "rate": True, "success": False,
+                "wall_s": 0.0, "c_final_mm": None, "reached": "-", "detail": f"refused before the run: {e}", "unmet": ""}
 
 
 def one(task):
