@@ -34,6 +34,7 @@ import numpy as np
 from . import controller_codegen
 from ..dynamics import native
 from ..mpc.fom import check_nominal, check_state, exclusive
+from ..mpc.qp import check_push_error
 from ..dynamics.model import NU, NX
 from ..dynamics.params import MPCSettings, SliderParams
 
@@ -228,9 +229,7 @@ class CFOMController:
     def set_disturbance(self, D) -> None:
         """The model's error per push from the next tick on (``FOMController.set_disturbance``; the
         C struct's ``settings.push_error``): D (3, 3) SI, zeros: the model alone."""
-        D = np.asarray(D, float)
-        if D.shape != (3, 3) or not np.all(np.isfinite(D)):
-            raise ValueError(f"the disturbance D is a 3 x 3 matrix of finite numbers, got {D!r}")
+        D = check_push_error(D)
         self._require_open()
         self._csettings.push_error[:] = D.ravel(order="F").tolist()
         self._check(self._lib.pscg_fom_set_settings(self._mem, ctypes.byref(self._csettings)), "pscg_fom_set_settings")

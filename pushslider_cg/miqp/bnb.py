@@ -333,7 +333,7 @@ class BnBSolver:
         """Is there time before the deadline for one relaxation's setup (its Clarabel time limit
         covers the iterations only; the recent ones' setups measured, 5-10 ms for N = 35)?"""
         left = self._left()
-        return left is None or self._no_point or left > max(getattr(self._persp, "setups", ()), default=0.0)
+        return left is None or self._no_point or left > max(self._persp.setups, default=0.0)
 
     def _qp(self, key, leaf, warm=None, refine=False) -> QPOut:
         if self.engine == "small":

@@ -354,8 +354,12 @@ class AdaptiveController:
         x_prev, u_prev, x_now = self._pending
         self._pending = None
         est = self.estimator
-        if self.observer is not None:  # with the c the MPC used over that period
-            self.inner.set_disturbance(self.observer.update(x_prev, u_prev, x_now))
+        obs = self.observer
+        if obs is not None:  # with the c the MPC used over that period
+            before = obs.samples
+            D = obs.update(x_prev, u_prev, x_now)
+            if obs.samples != before:  # D changes only with a sample
+                self.inner.set_disturbance(D)
         est.update(x_prev, u_prev, x_now)
         m = self.inner.slider
         # a change below 1e-4 (relative) moves no input measurably: the linearisation is not redone

@@ -20,7 +20,7 @@ it is) and written about the nominal (f_j - A_jn dp e_p, G_jn + E_jn dp e_p): at
 rest (u* = 0) the Jacobian in p_y vanishes, and linearised at p_y* a push at an off-centre
 contact would look straight from step 1 on.  An estimated disturbance D (the model's error per
 push, ``set_disturbance``) adds R(theta) D [v_n, v_t, v_n p_y] to every mode's f_j, in its value
-and in B.
+and its Jacobians (A and B; ``model.push_error``).
 
 The numbers come from one call of the compiled horizon linearisation (evaluated
 at x_0 for n = 0 and at the shifted nominal for n >= 1) written straight into a shared
@@ -52,6 +52,14 @@ ANGLE_UNIT = 0.1  # rad: theta
 VELOCITY_UNIT = 0.05  # m/s: v_n, v_t and the motion-cone rows
 STATE_UNITS = np.array([LENGTH_UNIT, LENGTH_UNIT, ANGLE_UNIT, LENGTH_UNIT])
 INPUT_UNITS = np.array([VELOCITY_UNIT, VELOCITY_UNIT])
+
+
+def check_push_error(D) -> np.ndarray:
+    """The model's error per push D as a new (3, 3) float array; ValueError unless 3 x 3 and finite."""
+    D = np.array(D, float)
+    if D.shape != (3, 3) or not np.all(np.isfinite(D)):
+        raise ValueError(f"the disturbance D is a 3 x 3 matrix of finite numbers, got {D!r}")
+    return D
 
 
 class HorizonData:
@@ -94,10 +102,7 @@ class HorizonData:
         slider's frame, the position rows turned into the world by the step's heading), in value
         and exact Jacobians at each step's linearisation point.  D (3, 3), SI
         (``disturbance.PushErrorObserver.D`` estimates it: offset-free MPC); zeros: the model alone."""
-        D = np.asarray(D, float)
-        if D.shape != (3, 3) or not np.all(np.isfinite(D)):
-            raise ValueError(f"the disturbance D is a 3 x 3 matrix of finite numbers, got {D!r}")
-        self.disturbance = D.copy()
+        self.disturbance = D = check_push_error(D)
         self._err.args[2][:] = D.ravel(order="F")
 
     def _add_disturbance(self) -> None:
