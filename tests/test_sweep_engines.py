@@ -306,3 +306,4 @@ def test_a_run_that_keeps_killing_its_dask_worker_is_one_error_row_not_retried_f
     (lost,) = [r for r in rows if r is not None]
     assert lost["task"] == signal.SIGKILL and lost["lost"].startswith("WorkerDied: the Dask workers running this run")
     assert "KilledWorker" in lost["lost"] and f"on {sweep_engines.MAX_ATTEMPTS} different workers" in lost["lost"], lost
+

@@ -240,7 +240,9 @@ class DaskEngine:
         self.security = security
         self.link_warnings = link_warnings(scheduler)  # said before connecting (sweep.main)
         self.connect_timeout_s, self.workers_timeout_s = connect_timeout_s, workers_timeout_s
-        self.resubmitted = 0  # Dask reschedules lost runs itself; the client does not see it
+        # Dask reschedules a run whose worker dies under it itself (unseen here); counted: the runs
+        # sent again because their finished result was lost with its worker (future status "lost")
+        self.resubmitted = 0
         self.cluster = self.client = None
 
     def __enter__(self):
@@ -331,25 +333,35 @@ class DaskEngine:
         running = as_completed()
         window, window_t = self._window(), time.monotonic()
 
+        def send(t, tries: int) -> None:
+            fut = self.client.submit(fn, t, key=f"pscg-sweep-{token}-{next(numbers)}", pure=False, retries=0)
+            by_key[fut.key] = (t, tries)
+            running.add(fut)
+
         def submit(n: int) -> None:
             for _ in range(n):
                 t = next(fresh, _END)
                 if t is _END:
                     return
-                fut = self.client.submit(fn, t, key=f"pscg-sweep-{token}-{next(numbers)}",
-                                         pure=False, retries=0)
-                by_key[fut.key] = t
-                running.add(fut)
+                send(t, 0)
 
         submit(window)
         try:
             for fut in running:
-                t = by_key.pop(fut.key)
+                t, tries = by_key.pop(fut.key)
                 if fut.cancelled():  # not the run's fault: leave it to --resume, do not write a row
                     raise EngineLost(f"the Dask scheduler cancelled the runs in flight (status {fut.status}); "
                                      f"is the scheduler at {self.scheduler or 'the local cluster'} still up?")
                 if fut.status == "finished":
                     row = fut.result()
+                elif fut.status != "error":  # "lost": the run finished, its result died with its worker
+                    fut.release()
+                    if tries + 1 < self.max_attempts:  # nothing failed but the worker: run it again
+                        self.resubmitted += 1
+                        send(t, tries + 1)
+                        continue
+                    row = lost_row(t, f"WorkerDied: the result of this run was lost with its Dask worker "
+                                      f"{tries + 1} times (future status {fut.status!r})")
                 else:
                     e = fut.exception()
                     if type(e).__name__ == "KilledWorker":  # after the scheduler's allowed-failures
