@@ -254,6 +254,41 @@ def test_a_free_contact_follows_a_circle_that_the_centred_contact_cannot():
     assert np.all(Us[0, :K] > 0) and np.abs(Us[1]).max() <= MPC.v_t_max + 1e-12
 
 
+def test_a_free_contact_keeps_its_sticking_pushes_off_the_cone_edges():
+    """The free contact's first solve rides the cone's edge (the smallest offset that makes the
+    turn), where a real contact creeps; its second keeps the sticking periods within turn_fraction
+    of the cone, softly. By the symbolic model's cone at each period of the nominal, against the
+    band (1 - 0.6) / 2 of the cone's width inside each edge: at 0.6 every sticking period keeps
+    at least 2 / 3 of the band, at 0.99 most keep less than half of it; both stay on the circle."""
+    from independent import sx_functions
+
+    slider = SliderParams(c=0.05)
+    ref = refs.analytic_reference("circle", 0.3, 0.05, 1).until(8.0)
+    dyn = sx_functions()["pscg_dynamics"]
+
+    def clearances(fr, k):
+        Xs, Us = fr.plan.Xs, fr.plan.Us
+        K = fr.deviation_m.size - 1
+        out = []
+        for i in range(K):
+            if abs(Xs[3, i + 1] - Xs[3, i]) > 1e-7:
+                continue  # a slip: on an edge by definition
+            _, gamma = dyn(Xs[:, i], Us[:, i], slider.vector())
+            g_t, g_b = float(gamma[0]), float(gamma[1])
+            v_n, v_t = Us[:, i]
+            band = 0.5 * (1 - k) * (g_t - g_b) * v_n
+            out.append(min(g_t * v_n - v_t, v_t - g_b * v_n) / band)  # 1: the band kept, 0: on the edge
+        return np.array(out)
+
+    kept = refs.feasible_plan(ref, slider, MPC, 0.6, contact="free")
+    ridden = refs.feasible_plan(ref, slider, MPC, 0.99, contact="free")
+    c_kept, c_ridden = clearances(kept, 0.6), clearances(ridden, 0.6)
+    assert c_kept.size > 200 and c_kept.min() > 2 / 3, c_kept.min()
+    assert np.mean(c_ridden < 0.5) > 0.5, np.mean(c_ridden < 0.5)
+    assert kept.max_deviation_m < 0.0005 and ridden.max_deviation_m < 0.0005
+    assert np.abs(kept.plan.Xs[3]).max() > np.abs(ridden.plan.Xs[3]).max() + 0.002  # the turn bought by more offset
+
+
 @pytest.mark.slow
 def test_the_eight_with_a_free_contact_slides_to_the_other_side_and_stays_within_half_a_millimetre():
     """The lemniscate's bends of 6.26 cm turn both ways: the plan moves the contact across the

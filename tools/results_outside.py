@@ -9,7 +9,9 @@ support; MuJoCo over uniform and corner support), each with four adaptations: no
 of the model's error per push alone (``[adapt] estimate_rate``, integral action), the
 online estimate of c alone (``estimate_c``), and both (the default); the controller's model always the paper's
 (c = 0.0344 m); then each MuJoCo plant again with the model's c set to what ``python -m
-pushslider_cg.identify --probe --fit c`` finds on it (the default adaptation).  ``--sweep``
+pushslider_cg.identify --probe --fit c`` finds on it (the default adaptation), each scenario at its
+defaults and as the narrower cone asks (targets and poses planned over faces, the circle off the
+face's centre: ``ID_VARIANTS``).  ``--sweep``
 adds the aggregate of sweeps made with ``python -m pushslider_cg.sweep`` (their design.json names
 how).  Everything in the file is computed; nothing is typed by hand.
 """
@@ -17,6 +19,8 @@ from __future__ import annotations
 
 import argparse
 import json
+
+import numpy as np
 import platform
 import sys
 import time
@@ -36,6 +40,11 @@ SCENARIOS = {"line": {}, "targets": {}, "poses": {}, "track": {"reference": "cir
 
 
 ADAPTS = ((False, False), (False, True), (True, False), (True, True))  # (estimate_c, estimate_rate)
+# With the identified c, each scenario also as the physics asks: the corner box's c of 50.8 mm narrows
+# the cone at the face's centre (the tightest centred turn 20 cm, the 0.3 m circle has 15 cm), so the
+# goals are planned over faces and the circle off the centre
+ID_VARIANTS = {"line": ({},), "targets": ({}, {"planner": "faces"}), "poses": ({}, {"planner": "faces"}),
+               "track": ({}, {"contact": "free"})}
 
 
 def identified_c(plant_name: str) -> float:
@@ -52,9 +61,39 @@ def identified_c(plant_name: str) -> float:
         return float(tomllib.loads(out.read_text())["model"]["c"])
 
 
+def centred_radius_ellipsoid(c: float) -> float:
+    """The tightest turn of the slider's centre with a centred sticking push at the cone's edge, by
+    the model's ellipsoid at c (m)."""
+    import casadi as ca
+
+    from pushslider_cg.dynamics import model
+    from pushslider_cg.dynamics.params import SliderParams
+
+    s = ca.DM(SliderParams(c_override=c).vector())
+    x = ca.DM([0, 0, 0, 0])
+    gamma_t, _ = model.motion_cone(x, s)
+    V = np.asarray(model.body_twist_from_contact_velocity(x, ca.DM([1.0, float(gamma_t)]), s)).ravel()
+    return float(np.hypot(V[0], V[1]) / abs(V[2]))
+
+
+def centred_radius_exact(support: str) -> float:
+    """The same by the exact limit surface of the support: the sticking edge found by bisection on
+    v_t / v_n (m)."""
+    from pushslider_cg.dynamics.params import SliderParams
+    from pushslider_cg.simulation.limit_surface import LimitSurface
+
+    ls = LimitSurface(SliderParams(), support)
+    lo, hi = 0.0, 3.0
+    for _ in range(40):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if ls.solve_contact(0.0, np.array([1.0, mid])).mode == "stick" else (lo, mid)
+    V = ls.solve_contact(0.0, np.array([1.0, lo])).V
+    return float(np.hypot(V[0], V[1]) / abs(V[2]))
+
+
 def one_identified(task):
     """A scenario on a plant with the model's c set to the plant's identified c, the default adaptation."""
-    scenario, plant_name, c = task
+    scenario, plant_name, c, extra = task
     from pushslider_cg import config
     from pushslider_cg.simulation.plants import make_plant
     from pushslider_cg.simulation.simulate import run_closed_loop, summarize
@@ -62,11 +101,14 @@ def one_identified(task):
     from pushslider_cg.planning.planner import PlanningError
 
     cfg = config.RunConfig(scenario_name=scenario, plant=dict(PLANTS[plant_name]), model={"c": c},
-                           scenario=dict(SCENARIOS[scenario])).validate()
+                           scenario={**SCENARIOS[scenario], **extra}).validate()
+    label = scenario + "".join(f", {k} = {v}" for k, v in extra.items())
     try:
-        return _row(cfg, scenario, plant_name, True, True, run_closed_loop, summarize, make_plant, config)
+        row = _row(cfg, scenario, plant_name, True, True, run_closed_loop, summarize, make_plant, config)
+        row["scenario"] = label
+        return row
     except PlanningError as e:  # the run command refuses it the same way (one line, exit 2)
-        return {"scenario": scenario, "plant": plant_name, "adapt": True, "rate": True, "success": False,
+        return {"scenario": label, "plant": plant_name, "adapt": True, "rate": True, "success": False,
                 "wall_s": 0.0, "c_final_mm": None, "reached": "-", "detail": f"refused before the run: {e}", "unmet": ""}
 
 
@@ -171,7 +213,7 @@ def main(argv=None) -> int:
     tasks = [(sc, p, ad) for sc in SCENARIOS for p in PLANTS for ad in ADAPTS]
     t0 = time.perf_counter()
     ident = {p: identified_c(p) for p in PLANTS if PLANTS[p].get("engine") == "mujoco"}
-    id_tasks = [(sc, p, c) for p, c in ident.items() for sc in SCENARIOS]
+    id_tasks = [(sc, p, c, extra) for p, c in ident.items() for sc in SCENARIOS for extra in ID_VARIANTS[sc]]
     with ProcessPoolExecutor(a.workers) as ex:
         rows = list(ex.map(one, tasks))
         id_rows = list(ex.map(one_identified, id_tasks))
@@ -194,9 +236,20 @@ def main(argv=None) -> int:
                 (True, False): "with the estimate of c alone", (True, True): "with both (the default)"}[(c, w)]
         counts.append(f"{sum(r['success'] for r in sel)} / {len(sel)} runs {what}")
     lines += ["", "Success: " + ", ".join(counts) + "."]
+    ident_c_corners = ident["MuJoCo, corners"]
+    r_id, r_exact = centred_radius_ellipsoid(ident_c_corners), centred_radius_exact("corners")
+    from pushslider_cg.dynamics.params import SliderParams
+
+    r_paper = centred_radius_ellipsoid(SliderParams().c)
     lines += ["", "## With the identified c", "",
               "The controller's model with c as `python -m pushslider_cg.identify --probe --fit c` finds it on "
-              "each MuJoCo plant, the default adaptation (both estimates):", ""]
+              "each MuJoCo plant, the default adaptation (both estimates); each scenario at the run command's defaults, "
+              "and again planned over faces (`planner = \"faces\"`) or off the centre (`contact = \"free\"`). "
+              f"The corner box's identified c ({ident_c_corners * 1e3:.1f} mm) narrows the cone at the face's centre: "
+              f"the tightest turn of the centre with a centred sticking push is {r_id * 1e2:.1f} cm by that ellipsoid "
+              f"and {r_exact * 1e2:.1f} cm by the exact limit surface of the 4 corners (the paper's c: "
+              f"{r_paper * 1e2:.1f} cm), so a goal in another direction costs a wide loop and the 0.3 m circle "
+              "(15 cm radius) is beyond a centred push (refused before the run, the message naming contact = \"free\"):", ""]
     lines += table(id_rows)
     if a.sweep:
         lines += ["", "## Sweeps", ""]

@@ -19,6 +19,13 @@ motion second order in the slip.  The nominal the controller is given is not the
 states: it is the compiled hybrid model (``pscg_hybrid``, the plant's own equations) integrated
 with the pusher's inputs, so it satisfies the model step by step whatever the optimisation's
 residuals, and its distance from the reference is what the run reports.
+
+Solved twice (``references._keep_off_the_edges``).  The first solve finds the smallest offset that
+makes each turn, so its sticking periods ride the cone's edge, where a real contact creeps or slides.
+The second starts from it, keeps its contact modes (its sticking periods' slips bounded to 0) and
+penalises each sticking period's intrusion into the band (1 - k) / 2 of the cone's width inside
+either edge (``edge_rows``; k = turn_fraction, 0.6 by default for a free contact: at p_y = 0 the
+centred nominal's margin at that k), so the offset grows where the path allows.
 """
 from __future__ import annotations
 
@@ -32,6 +39,12 @@ P_Y_USE = 0.9  # |p_y| of the nominal within this fraction of mpc.p_y_max, the c
 COMPLEMENTARITY_WEIGHT = 1e3
 OFFSET_WEIGHT = 1e-4  # per mm^2 of p_y per period: off the centre only where it buys position (1e-3: 0.28 mm at a bend)
 SLIP_WEIGHT = 1e-4  # per (mm/s)^2 of slip per period
+# The sticking contact kept off the cone's edges (edge_rows), softly, in a second solve started from
+# the first (the margin in the first solve sent the lemniscate to a local optimum 68 mm off): per
+# (mm/s)^2 of intrusion per period.  Why: the first solve rides the edge (the smallest offset that
+# makes the turn), where a real contact creeps: MuJoCo's box on its corners at p_y = -6 mm slips
+# 0.25 / 0.66 / 3.3 mm/s at v_t / v_n = -0.30 / -0.45 / -0.60 (exact limit surface: edge -0.66).
+EDGE_WEIGHT = 1e-3
 
 
 def contact_functions(slider):
@@ -56,17 +69,14 @@ def rows(slider, X, P, U, S, h: float, flow_sx):
     import casadi as ca
 
     K = U.shape[1]
-    J, cone = contact_functions(slider)
-    Jm, conem = J.map(K), cone.map(K)
+    up_gap, down_gap, _ = _cone_gaps(slider, P, U)
+    J, _ = contact_functions(slider)
     pm = 0.5 * (P[:, :-1] + P[:, 1:])  # the period's mid offset
-    Jk = Jm(pm)  # (3, 2K): period k's J in columns 2k, 2k+1
+    Jk = J.map(K)(pm)  # (3, 2K): period k's J in columns 2k, 2k+1
     vx = Jk[0, 0::2] * U[0, :] + Jk[0, 1::2] * U[1, :]
     vy = Jk[1, 0::2] * U[0, :] + Jk[1, 1::2] * U[1, :]
     om = Jk[2, 0::2] * U[0, :] + Jk[2, 1::2] * U[1, :]
     V = ca.vertcat(vx, vy, om)
-    gt, gb = conem(pm)
-    up_gap = gt * U[0, :] - U[1, :]  # >= 0: w at or below the upper edge
-    down_gap = U[1, :] - gb * U[0, :]  # >= 0
     g = [ca.vec(X[:, 1:] - flow_sx(X[:, :-1], V, h)),
          ca.vec(P[:, 1:] - P[:, :-1] - h * (S[0, :] - S[1, :])),
          ca.vec(up_gap), ca.vec(down_gap)]
@@ -76,6 +86,29 @@ def rows(slider, X, P, U, S, h: float, flow_sx):
     penalty += OFFSET_WEIGHT * ca.sumsqr(P / 1e-3) + SLIP_WEIGHT * ca.sumsqr(S / 1e-3)
     v_t = U[1, :] + S[0, :] - S[1, :]
     return g, lbg, ubg, penalty, v_t
+
+
+def _cone_gaps(slider, P, U):
+    """w's distances below the cone's upper and above its lower edge (v_n times the slopes'
+    gaps, >= 0 inside), at each period's mid offset, and the cone's width there (all (1, K))."""
+    K = U.shape[1]
+    _, cone = contact_functions(slider)
+    gt, gb = cone.map(K)(0.5 * (P[:, :-1] + P[:, 1:]))
+    return gt * U[0, :] - U[1, :], U[1, :] - gb * U[0, :], (gt - gb) * U[0, :]
+
+
+def edge_rows(slider, P, U, E, turn_fraction: float):
+    """Soft margin from the cone's edges: E = [e_up; e_down] (2, K) >= 0 the intrusions of w into
+    the band (1 - k) / 2 of the cone's width below its upper and above its lower edge (k =
+    turn_fraction; at p_y = 0 the band of the centred nominal's k, (1 - k) gamma v_n).  Returns
+    (g, lbg, ubg, penalty): the rows gap - band + e >= 0 and EDGE_WEIGHT * sum(e^2) (mm/s)."""
+    import casadi as ca
+
+    K = U.shape[1]
+    up_gap, down_gap, width = _cone_gaps(slider, P, U)
+    band = 0.5 * (1.0 - turn_fraction) * width
+    g = [ca.vec(up_gap - band + E[0, :]), ca.vec(down_gap - band + E[1, :])]
+    return g, [np.zeros(K), np.zeros(K)], [np.full(K, np.inf)] * 2, EDGE_WEIGHT * ca.sumsqr(E / 1e-3)
 
 
 def rollout(slider, x0, Us, h: float, substeps: int = 10) -> np.ndarray:

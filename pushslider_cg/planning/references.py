@@ -38,6 +38,7 @@ from ..dynamics.params import check_positive
 KINDS = ("eight", "circle", "ellipse", "file")
 DENSE_PER_LAP = 4000  # parameter samples per lap of an analytic curve (arc length by chords)
 CLOSED_TOL_M = 0.005  # a file path closes when its last point is this near its first
+STICK_SLIP_M_S = 1e-5  # a free-contact period of the first solve with both slips below this sticks
 DEVIATION_REPORT_M = 0.001  # stretches where the plan leaves the reference by more are reported
 MERGE_GAP_S = 0.5  # ... as one stretch when less than this apart
 
@@ -307,7 +308,8 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
     x0: start state [x, y, theta rad, p_y] (default: at the reference's start, heading
     free); obstacles: list of (x, y, r) circles the footprint (plus ``margin``) must clear;
     contact: "centre" (sticking at p_y = 0) or "free" (off the centre and sliding along the
-    face: ``free_contact.py``; turn_fraction does not apply to it).
+    face: ``free_contact.py``: solved twice, the second time with its sticking periods kept
+    within turn_fraction of the cone, softly; ``_keep_off_the_edges``).
     Raises planner.PlanningError when IPOPT finds no feasible nominal (the message says
     why, e.g. an obstacle on the start)."""
     import casadi as ca
@@ -341,8 +343,11 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
     if free:  # the offset a state, changed by slips (free_contact.py)
         P = ca.SX.sym("P", 1, K + 1)
         S = ca.SX.sym("S", 2, K)
+        E = ca.SX.sym("E", 2, K)  # intrusions into the cone's edge bands
+        edge_on = ca.SX.sym("edge_on")  # 0 in the first solve, 1 in the second
         g, lbg, ubg, penalty, v_t = free_contact.rows(slider, X, P, U, S, h, _flow_sx)
-        J += penalty
+        ge, lbge, ubge, edge_penalty = free_contact.edge_rows(slider, P, U, E, turn_fraction)
+        J += penalty + edge_on * edge_penalty
         g.append(ca.vec(v_t))  # the pusher's own v_t within its bound
         lbg.append(np.full(K, -mpc.v_t_max))
         ubg.append(np.full(K, mpc.v_t_max))
@@ -388,23 +393,39 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
         lbP, ubP = np.full(K + 1, -p_max), np.full(K + 1, p_max)
         if x0 is not None:
             lbP[0] = ubP[0] = float(np.clip(x0[3], -p_max, p_max))
-        variables += [P, S]
-        guess += [np.zeros(K + 1) if x0 is None else np.full(K + 1, lbP[0]), np.zeros(2 * K)]
-        lbx += [lbP, np.zeros(2 * K)]
-        ubx += [ubP, np.full(2 * K, mpc.v_t_max)]
+        variables += [P, S, E]
+        guess += [np.zeros(K + 1) if x0 is None else np.full(K + 1, lbP[0]), np.zeros(2 * K), np.zeros(2 * K)]
+        lbx += [lbP, np.zeros(2 * K), np.zeros(2 * K)]
+        ubx += [ubP, np.full(2 * K, mpc.v_t_max), np.full(2 * K, np.inf)]
+    if free:  # the edge rows last (the second solve's start reads them there)
+        g, lbg, ubg = g + ge, lbg + lbge, ubg + ubge
     nlp = {"x": ca.veccat(*variables), "f": J, "g": ca.vertcat(*g)}
+    if free:
+        nlp["p"] = edge_on
     opts = {"ipopt.print_level": 0, "print_time": False, "ipopt.max_iter": max_iter, "ipopt.tol": 1e-8,
             "ipopt.acceptable_tol": 1e-6, "ipopt.sb": "yes"}
     solver = ca.nlpsol("track_ref", "ipopt", nlp, opts)
-    res = solver(x0=np.concatenate(guess), lbx=np.concatenate(lbx), ubx=np.concatenate(ubx),
-                 lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+    bounds = dict(lbx=np.concatenate(lbx), ubx=np.concatenate(ubx), lbg=np.concatenate(lbg), ubg=np.concatenate(ubg))
+    first, x_start = dict(bounds), np.concatenate(guess)
+    if free:  # the first solve without the margin: E fixed far above any band (IPOPT drops fixed
+        # variables; left free at no cost they made its KKT systems near singular: 37 s instead of 2.5)
+        first["lbx"], first["ubx"] = first["lbx"].copy(), first["ubx"].copy()
+        first["lbx"][-2 * K:] = first["ubx"][-2 * K:] = x_start[-2 * K:] = mpc.v_n_max + mpc.v_t_max
+        first["p"] = 0.0
+    res = solver(x0=x_start, **first)
     stats = solver.stats()
     status = str(stats.get("return_status", ""))
-    if not stats.get("success", False) and status not in ("Solved_To_Acceptable_Level",):
+    iterations = int(stats.get("iter_count", 0))
+    if free and turn_fraction < 1.0 and _converged(stats):
+        res, stats, status, iterations = _keep_off_the_edges(solver, res, stats, status, iterations, bounds, K, mpc)
+    if not _converged(stats):
         why = "infeasible" if "Infeasible" in status else status
         clear = f" clear of the {len(obstacles)} obstacles by {margin * 1e3:g} mm" if obstacles else ""
+        hint = "" if free or obstacles else (
+            "; a reference that turns tighter than the motion cone at the face's centre allows (c = "
+            f"{slider.c * 1e3:.1f} mm) can be followed off the centre: scenario.contact = \"free\"")
         raise PlanningError(f"no dynamically feasible nominal near the reference{clear} (IPOPT: {why}, "
-                            f"{stats.get('iter_count', '?')} iterations)")
+                            f"{stats.get('iter_count', '?')} iterations){hint}")
     w = np.asarray(res["x"]).ravel()
     Xo = w[:3 * (K + 1)].reshape((3, K + 1), order="F")
     Us = w[3 * (K + 1):3 * (K + 1) + 2 * K].reshape((2, K), order="F")
@@ -413,7 +434,7 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
     n_rest = mpc.N + 1 if rest_steps is None else rest_steps
     if free:
         Po = w[5 * K + 3:6 * K + 4]
-        So = np.clip(w[6 * K + 4:].reshape((2, K), order="F"), 0.0, mpc.v_t_max)
+        So = np.clip(w[6 * K + 4:8 * K + 4].reshape((2, K), order="F"), 0.0, mpc.v_t_max)
         Us[1] = np.clip(Us[1] + So[0] - So[1], -mpc.v_t_max, mpc.v_t_max)  # the pusher's v_t
         Us = np.hstack([Us, np.zeros((2, n_rest))])
         start = np.array([Xo[0, 0], Xo[1, 0], Xo[2, 0], float(Po[0])])
@@ -426,11 +447,44 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
     plan = Plan(t=t, Xs=Xs, Us=Us, h=h, t_end=K * h, goal_times=[], segments=[], primitives=prim)
     plan.plan_time_s = time.perf_counter() - t0
     dev = np.hypot(*(Xs[:2, :K + 1] - R))
-    out = FeasibleReference(plan, dev, _stretches(ref, tk, dev, R), plan.plan_time_s, status,
-                            int(stats.get("iter_count", 0)))
+    out = FeasibleReference(plan, dev, _stretches(ref, tk, dev, R), plan.plan_time_s, status, iterations)
     if th_ref is not None:
         out.heading_deviation_deg = np.degrees(np.abs(np.angle(np.exp(1j * (Xs[2, :K + 1] - th_ref)))))
     return out
+
+
+def _keep_off_the_edges(solver, res, stats, status, iterations, bounds, K, mpc):
+    """The free-contact nominal's second solve (free_contact.EDGE_WEIGHT): the first solve's
+    sticking periods kept sticking (their slips bounded to 0) and off the cone's edges (their
+    intrusions E penalised), its slipping periods as they were (a slip needs w on an edge),
+    started from the first solution.  Returns the second solution when it converges, else the
+    first (res, stats, status, iterations).  Variables: [X, U, P, S, E], S and E (2, K) last."""
+    w1 = np.array(res["x"]).ravel()
+    s0, e0 = 6 * K + 4, 8 * K + 4  # where S and E start
+    S1 = w1[s0:e0].reshape((2, K), order="F")
+    sticking = np.all(S1 < STICK_SLIP_M_S, axis=0)
+    gaps = np.array(res["g"]).ravel()[-2 * K:].reshape((2, K)) - w1[e0:].reshape((2, K), order="F")
+    lbx, ubx = bounds["lbx"].copy(), bounds["ubx"].copy()
+    S_ub = ubx[s0:e0].reshape((2, K), order="F")
+    S_ub[:, sticking] = 0.0
+    ubx[s0:e0] = S_ub.ravel(order="F")
+    E0 = np.maximum(0.0, -gaps)
+    E_lb = np.zeros((2, K))
+    E0[:, ~sticking] = E_lb[:, ~sticking] = mpc.v_n_max + mpc.v_t_max  # no margin where it slips
+    E_ub = np.where(sticking, np.inf, E_lb)
+    lbx[e0:], ubx[e0:] = E_lb.ravel(order="F"), E_ub.ravel(order="F")
+    w1[s0:e0] = np.where(np.repeat(sticking[None, :], 2, 0), 0.0, S1).ravel(order="F")
+    w1[e0:] = E0.ravel(order="F")
+    res2 = solver(x0=w1, p=1.0, lbx=lbx, ubx=ubx, lbg=bounds["lbg"], ubg=bounds["ubg"])
+    stats2 = solver.stats()
+    iterations += int(stats2.get("iter_count", 0))
+    if not _converged(stats2):
+        return res, stats, status, iterations
+    return res2, stats2, str(stats2.get("return_status", "")), iterations
+
+
+def _converged(stats) -> bool:
+    return bool(stats.get("success", False)) or str(stats.get("return_status", "")) == "Solved_To_Acceptable_Level"
 
 
 def _push_out(R, obstacles, reach: float) -> np.ndarray:

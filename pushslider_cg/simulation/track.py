@@ -43,6 +43,14 @@ MAX_PLAN_STEPS = 12_000
 TRACK_KEYS = ("reference", "size", "speed", "path", "laps", "duration", "tolerance", "turn_fraction", "x0",
               "perturbation", "perturb_at_s", "obstacles", "margin", "contact")
 
+# The share of the motion cone the nominal's sticking inputs may use, by contact.  Centred, the cone
+# at p_y = 0 bounds the turn, so the plan may use most of it.  Free, the offset buys the turn and the
+# sticking periods are kept off the cone's tilted edges softly (free_contact.edge_rows): measured on
+# MuJoCo's box on its corners with its identified c (50.8 mm), the 0.3 m circle, error after 2 s:
+# RMS 19.2 / 5.1 / 1.3 / 0.8 mm at 0.95 / 0.8 / 0.7 / 0.6; the figure-eight on the model: plan within
+# 0.26 mm of the reference at 0.6 (0.12 at 0.95), closed-loop max 3.5 mm (3.6).
+TURN_FRACTION = {"centre": 0.95, "free": 0.6}
+
 _PLANS: dict = {}  # (reference, slider, mpc, ...) -> FeasibleReference: plan once per process
 
 
@@ -63,7 +71,7 @@ class TrackScenario:
     laps: int = 1
     duration: float | None = None  # s; None: the reference plus REST_S
     tolerance: float = 0.005
-    turn_fraction: float = 0.95
+    turn_fraction: float | None = None  # share of the motion cone; None: TURN_FRACTION[contact]
     x0: tuple | None = None  # [x m, y m, theta deg, p_y m]; None: on the reference's start
     perturbation: tuple = (0.0, 0.0, 0.0, 0.0)
     perturb_at_s: float = 0.0
@@ -88,6 +96,8 @@ class TrackScenario:
         check_choice("scenario.contact", self.contact, CONTACTS)
         for key in ("speed", "laps", "tolerance"):
             setattr(self, key, r[key].check(f"scenario.{key}", getattr(self, key)))
+        if self.turn_fraction is None:
+            self.turn_fraction = TURN_FRACTION[self.contact]
         k = check_finite("scenario.turn_fraction", self.turn_fraction)
         if not 0.0 < k < 1.0:
             raise ValueError(f"scenario.turn_fraction must lie in (0, 1), got {self.turn_fraction!r}")
