@@ -65,6 +65,7 @@ def wheel(tmp_path_factory):
     shutil.copytree(REPO / "pushslider_cg", src / "pushslider_cg",
                     ignore=shutil.ignore_patterns("__pycache__", "_generated"))
     shutil.copytree(GEN, src / "generated")
+    shutil.copytree(REPO / "third_party", src / "third_party")
     # decoys: build products lying in the package folders must not reach the wheel
     (src / "pushslider_cg" / "libstray.so").write_bytes(b"\x7fELF")
     (src / "pushslider_cg" / "embedded" / "csrc" / "pscg_fom.o").write_bytes(b"\0")
