@@ -127,7 +127,9 @@ def _row(cfg, scenario, plant_name, adapt, rate, run_closed_loop, summarize, mak
     ctrl = config.make_controller(cfg)
     sc = cfg.make_scenario()
     t0 = time.perf_counter()
-    log = run_closed_loop(sc, ctrl, make_plant(cfg.plant_params(), cfg.plant_settings()), cfg.plant_substeps())
+    plant = make_plant(cfg.plant_params(), cfg.plant_settings())
+    ctrl, plant = config.face_switching(cfg, sc, ctrl, plant)  # planner = "faces": one per face, as the run command
+    log = run_closed_loop(sc, ctrl, plant, cfg.plant_substeps())
     s = summarize(log, sc, "fom", "osqp")
     row = {"scenario": scenario, "plant": plant_name, "adapt": adapt, "rate": rate, "success": s["success"],
            "wall_s": time.perf_counter() - t0, "c_final_mm": ctrl.report()["c_final_m"] * 1e3 if adapt else None,
