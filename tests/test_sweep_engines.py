@@ -307,3 +307,18 @@ def test_a_run_that_keeps_killing_its_dask_worker_is_one_error_row_not_retried_f
     assert lost["task"] == signal.SIGKILL and lost["lost"].startswith("WorkerDied: the Dask workers running this run")
     assert "KilledWorker" in lost["lost"] and f"on {sweep_engines.MAX_ATTEMPTS} different workers" in lost["lost"], lost
 
+
+
+def test_a_mujoco_sweep_gives_the_same_rows_on_dask_as_on_local_processes(tmp_path):
+    """Issue 20: the MuJoCo plant's sweeps run on the Dask engine too, run for run as on the
+    default engine (both supports drawn, mu_p and m mismatched)."""
+    pytest.importorskip("distributed")
+    pytest.importorskip("mujoco")
+    args = ["--runs", "4", "--workers", "2", "--set", "plant.engine=mujoco", "--supports", "corners,uniform",
+            "--mu-p-mismatch", "0.3", "--m-mismatch", "0.3", "--set", "scenario.duration=1.5"]
+    run_sweep(tmp_path / "procs", *args, timeout=300)
+    run_sweep(tmp_path / "dask", *args, "--engine", "dask", timeout=300)
+    a, b = deterministic(tmp_path / "procs" / "runs.csv"), deterministic(tmp_path / "dask" / "runs.csv")
+    assert a == b and len(a) == 4 and all(r["error"] == "" for r in a)
+    assert all(r["plant"].startswith("mujoco") for r in a), {r["plant"] for r in a}
+    assert len({r["plant_mu_p"] for r in a}) == 4  # the mismatches drawn per run: a real comparison
