@@ -170,3 +170,16 @@ def test_a_frictionless_model_estimates_c_and_keeps_mu_p_at_zero():
     assert est.model.mu_p == 0.0
     with pytest.raises(ValueError, match="estimate_mu_p = true needs mu_p > 0"):
         CEstimator(model, H, AdaptSettings(estimate_mu_p=True))
+
+
+
+def test_with_the_rate_estimate_alone_the_c_estimator_does_no_work(monkeypatch):
+    """estimate_c = estimate_mu_p = false: the c estimator's RK4 of its sensitivities (~30-50 us a
+    period, off the latency path) is not run at all, while the rate estimate learns."""
+    cfg = config_mod.RunConfig(scenario_name="line", scenario={"duration": 1.5},
+                               adapt={"estimate_c": False, "estimate_rate": True}).validate()
+    ctrl, sc = config_mod.make_controller(cfg), cfg.make_scenario()
+    calls = []
+    monkeypatch.setattr(ctrl.estimator, "update", lambda *a: calls.append(a))
+    run_closed_loop(sc, ctrl, make_plant(cfg.plant_params(), cfg.plant_settings()), cfg.plant_substeps())
+    assert not calls and ctrl.observer.samples > 0 and ctrl.report()["c_final_m"] == ctrl.estimator.c0

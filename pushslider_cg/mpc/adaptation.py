@@ -360,6 +360,8 @@ class AdaptiveController:
             D = obs.update(x_prev, u_prev, x_now)
             if obs.samples != before:  # D changes only with a sample
                 self.inner.set_disturbance(D)
+        if not est.active.any():  # the rate estimate alone: no RK4 of c's sensitivities each period
+            return
         est.update(x_prev, u_prev, x_now)
         m = self.inner.slider
         # a change below 1e-4 (relative) moves no input measurably: the linearisation is not redone
