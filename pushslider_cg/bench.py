@@ -307,8 +307,10 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
         progress(f"[{sc}] {len(states)} ticks to replay")
         u0s = {}
         for solver in solvers:
-            if solver == "c":
-                out["results"] += _bench_c(slider, settings, states, reps, warmup, sc, progress)
+            if solver in ("c", "hpipm-c"):  # one interleaved run for both engines
+                if solver == next(s for s in solvers if s in ("c", "hpipm-c")):
+                    out["results"] += _bench_c(slider, settings, states, reps, warmup, sc, progress,
+                                               osqp="c" in solvers, hpipm="hpipm-c" in solvers)
                 continue
             if solver == "miqp":
                 out["results"] += _bench_miqp(slider, settings, states, miqp_ticks, sc, progress)
@@ -347,13 +349,17 @@ def run_benchmark(scenarios, solvers, N: int, reps: int, warmup: int, ref_ticks:
     return out
 
 
-def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list:
-    """The whole tick in the generated C controller (OSQP code generation), timed in C:
-    n_threads 1 and 2 (the family QPs solved in parallel by a pthread pool), with the
+def _bench_c(slider, settings, states, reps, warmup, scenario, progress, osqp: bool = True,
+             hpipm: bool = False) -> list:
+    """The whole tick in the generated C controller, timed in C: n_threads 1 and 2 (the
+    family QPs solved in parallel by a pthread pool).  osqp (solver "c"): OSQP code
+    generation with the
     project's OSQP settings (fom-osqp-c*: eps 1e-5, polish, unit-scaled QP), with OSQP's
     default tolerances (fom-osqp-loose-c*: eps 1e-3, no polish, unit-scaled QP) and with
-    all of OSQP's defaults (fom-osqp-raw-c-2t: also OSQP's Ruiz scaling); one generated
-    controller per configuration.  The replays of
+    all of OSQP's defaults (fom-osqp-raw-c-2t: also OSQP's Ruiz scaling).  hpipm (solver
+    "hpipm-c"): the HPIPM engine (fom-hpipm-c*: its default iteration / accuracy rule,
+    controller_codegen.hpipm_config()), with the share of ticks whose winning family is
+    fom-osqp-c's when both run.  One generated controller per configuration.  The replays of
     the variants are interleaved (one replay of each in turn, each from pscg_fom_init) so
     that load changes hit all alike.  Every row also gives the first-input
     difference to the Python FOMController with the project's settings on the same ticks
@@ -362,15 +368,19 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
     from .dynamics import native
 
     loose = _solver_settings("osqp-loose", settings)[1]
-    variants = [("fom-osqp-c", settings, 1), ("fom-osqp-c-2t", settings, 2),
-                ("fom-osqp-loose-c", loose, 1), ("fom-osqp-loose-c-2t", loose, 2),
-                ("fom-osqp-raw-c-2t", _solver_settings("osqp-raw", settings)[1], 2)]
+    variants = []
+    if osqp:
+        variants += [("fom-osqp-c", settings, 1, "osqp"), ("fom-osqp-c-2t", settings, 2, "osqp"),
+                     ("fom-osqp-loose-c", loose, 1, "osqp"), ("fom-osqp-loose-c-2t", loose, 2, "osqp"),
+                     ("fom-osqp-raw-c-2t", _solver_settings("osqp-raw", settings)[1], 2, "osqp")]
+    if hpipm:
+        variants += [("fom-hpipm-c", settings, 1, "hpipm"), ("fom-hpipm-c-2t", settings, 2, "hpipm")]
     progress(f"[{scenario}] timing {', '.join(v[0] for v in variants)} (the tick in C; builds the controllers in "
              f"{native.build_dir()}/controller*/ if needed) ...")
     ctrls = {}
     try:
-        for name, st, nt in variants:
-            ctrls[name] = (ccontroller.CFOMController(slider, st, n_threads=nt), st, nt)
+        for name, st, nt, qs in variants:
+            ctrls[name] = (ccontroller.CFOMController(slider, st, n_threads=nt, qp_solver=qs), st, nt)
     except Exception as e:  # noqa: BLE001 - no compiler, or a horizon the C build does not cover
         progress(f"[{scenario}] C controller unavailable: {e}")
         for c, _, _ in ctrls.values():
@@ -378,7 +388,8 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
         return []
     py = FOMController(slider, settings)
     u_py = np.array([py.control(*s).u for s in states])
-    du0 = {name: np.abs(c.replay(states)["u"] - u_py).max(axis=1) for name, (c, _, _) in ctrls.items()}
+    replays = {name: c.replay(states) for name, (c, _, _) in ctrls.items()}
+    du0 = {name: np.abs(r["u"] - u_py).max(axis=1) for name, r in replays.items()}
     times = {name: [] for name in ctrls}
     for _ in range(max(reps, 3)):
         for name, (c, _, _) in ctrls.items():
@@ -387,10 +398,20 @@ def _bench_c(slider, settings, states, reps, warmup, scenario, progress) -> list
     for name, (c, st, nt) in ctrls.items():
         t, du = np.concatenate(times[name]), du0[name]
         c.close()
-        rows.append({"name": name, "part": "tick", "scenario": scenario, **stats_us(t),
-                     "period_multiple": float(np.median(t)) / settings.h, "n_threads": nt,
-                     "osqp_eps": st.osqp_eps, "osqp_polish": st.osqp_polish, "osqp_scaling": st.osqp_scaling,
-                     "du0_vs_fom_osqp_max": float(du.max()), "du0_vs_fom_osqp_median": float(np.median(du))})
+        row = {"name": name, "part": "tick", "scenario": scenario, **stats_us(t),
+               "period_multiple": float(np.median(t)) / settings.h, "n_threads": nt,
+               "du0_vs_fom_osqp_max": float(du.max()), "du0_vs_fom_osqp_median": float(np.median(du))}
+        if c.qp_solver == "osqp":
+            row.update(osqp_eps=st.osqp_eps, osqp_polish=st.osqp_polish, osqp_scaling=st.osqp_scaling)
+        else:
+            from .embedded.controller_codegen import hpipm_config
+
+            row.update(qp_solver="hpipm", hpipm=hpipm_config(), iterations_median=float(np.median(
+                replays[name]["iterations"][replays[name]["status"] == 1])))
+            if "fom-osqp-c" in replays:
+                row["same_family_as_fom_osqp_c"] = float(np.mean(replays[name]["family"] ==
+                                                               replays["fom-osqp-c"]["family"]))
+        rows.append(row)
     return rows
 
 
@@ -444,6 +465,13 @@ def format_table(out: dict) -> str:
                          f"{r['max_abs_rel_cost_diff']:.1e}, median {r['median_abs_rel_cost_diff']:.1e}")
     for sc in sorted({r["scenario"] for r in out["results"]}):
         tick = {r["name"]: r for r in out["results"] if r["scenario"] == sc and r["part"] == "tick"}
+        for sfx in ("", "-2t"):  # the HPIPM engine against OSQP's, same run, interleaved
+            a, b = tick.get(f"fom-hpipm-c{sfx}"), tick.get(f"fom-osqp-c{sfx}")
+            if a and b:
+                lines.append(f"{sc}: fom-osqp-c{sfx} / fom-hpipm-c{sfx}: medians {b['median_us'] / a['median_us']:.2f}x, "
+                             f"p95 {b['p95_us'] / a['p95_us']:.2f}x, p99 {b['p99_us'] / a['p99_us']:.2f}x, max "
+                             f"{b['max_us'] / a['max_us']:.2f}x; same winning family on "
+                             f"{100 * a.get('same_family_as_fom_osqp_c', float('nan')):.1f} % of the ticks")
         if "fom-osqp" in tick and "fom-osqp-adapt" in tick:
             a, b = tick["fom-osqp-adapt"], tick["fom-osqp"]
             learn = next((r for r in out["results"] if r["scenario"] == sc and r["name"] == "fom-osqp-adapt"
@@ -464,7 +492,7 @@ def format_table(out: dict) -> str:
     return "\n".join(lines)
 
 
-BENCH_SOLVERS = ("osqp", "osqp-adapt", "osqp-tight", "osqp-loose", "osqp-raw", "clarabel", "c", "miqp")
+BENCH_SOLVERS = ("osqp", "osqp-adapt", "osqp-tight", "osqp-loose", "osqp-raw", "clarabel", "c", "hpipm-c", "miqp")
 
 
 def main(argv=None) -> int:
@@ -478,7 +506,8 @@ def main(argv=None) -> int:
                          "with the online estimate of c, as run uses by default), "
                          "osqp-loose (OSQP's default tolerances: eps 1e-3, no polish, unit-scaled QP), "
                          "osqp-tight (eps 1e-7), osqp-raw (every OSQP default: also its Ruiz scaling), "
-                         "clarabel, c (the whole tick in the generated C controller), "
+                         "clarabel, c (the whole tick in the generated C controller), hpipm-c (the same with the "
+                         "HPIPM engine; timed interleaved with c's rows when both are asked for), "
                          "miqp (miqp-bnb on every tick; miqp-c-2t, the blocked MIQP as a C tick with 2 threads, "
                          "on every tick when the C controller builds; miqp-bonmin at its defaults on --miqp-ticks "
                          "sampled ticks)")

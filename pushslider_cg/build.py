@@ -3,6 +3,7 @@
     python -m pushslider_cg.build                  # the model library (compiled once per model)
     python -m pushslider_cg.build --controller     # also the C Family-of-Modes controller
     python -m pushslider_cg.build --blocked-miqp   # also the exact blocked MIQP as a C controller
+    python -m pushslider_cg.build --controller-hpipm   # also the C controller with the HPIPM engine
     python -m pushslider_cg.build --path controller   # print one folder only (for scripts)
 
 The runtime builds the same on first use; this command does it ahead of time and prints
@@ -21,9 +22,11 @@ from pathlib import Path
 
 from .dynamics import native
 
-WHAT = ("generated", "model", "controller", "blocked-miqp")
+WHAT = ("generated", "model", "controller", "controller-hpipm", "blocked-miqp")
 CONTROLLER_LABELS = {"controller": ("C controller", "libpscg_fom.so, pscg_fom.h"),
+                     "controller-hpipm": ("C controller HPIPM", "libpscg_fom.so, pscg_fom.h; links libpscg_hpipm.so"),
                      "blocked-miqp": ("blocked MIQP (C)", "27 families")}
+QP_SOLVER = {"controller-hpipm": "hpipm"}  # the others: OSQP's engine
 
 
 def model_link_line(gen: Path) -> str:
@@ -67,15 +70,16 @@ def build_controller(force: bool = False, kind: str = "controller") -> tuple[Pat
     from .embedded import controller_codegen  # imports osqp's code generation: only when asked
 
     settings, families, margin = _controller_config(kind)
-    folder = controller_codegen.default_dir(settings, families, margin)
+    qs = QP_SOLVER.get(kind, "osqp")
+    folder = controller_codegen.default_dir(settings, families, margin, qs)
     if force:
         import shutil
 
         shutil.rmtree(folder, ignore_errors=True)
-    if controller_codegen.is_current(folder, settings, families, margin):
+    if controller_codegen.is_current(folder, settings, families, margin, qs):
         return folder, "up to date"
     t0 = time.perf_counter()
-    folder = controller_codegen.ensure(settings=settings, families=families, polish_margin=margin)
+    folder = controller_codegen.ensure(settings=settings, families=families, polish_margin=margin, qp_solver=qs)
     return folder, f"generated and compiled in {time.perf_counter() - t0:.1f} s"
 
 
@@ -87,6 +91,9 @@ def main(argv=None) -> int:
     ap.add_argument("--blocked-miqp", action="store_true",
                     help="also the exact blocked MIQP as a C controller (every schedule of the blocks [1, 1, N-2] "
                          "as its families; docs/embedding.md)")
+    ap.add_argument("--controller-hpipm", action="store_true",
+                    help="also the C controller with the HPIPM engine (qp_solver = 'hpipm'; builds HPIPM + BLASFEO "
+                         "into the cache once per CPU target)")
     ap.add_argument("--rebuild", action="store_true", help="compile again even when up to date")
     ap.add_argument("--path", choices=WHAT, default=None,
                     help="print only this folder / file (building what it needs) and nothing else")
@@ -102,7 +109,8 @@ def main(argv=None) -> int:
             print(lib)
             return 0
         built = []  # (label, folder, what it is, what happened) of each C controller asked for
-        for kind, wanted in (("controller", args.controller), ("blocked-miqp", args.blocked_miqp)):
+        for kind, wanted in (("controller", args.controller), ("controller-hpipm", args.controller_hpipm),
+                             ("blocked-miqp", args.blocked_miqp)):
             if wanted or args.path == kind:
                 folder, what_happened = build_controller(args.rebuild, kind)
                 if args.path == kind:

@@ -421,3 +421,17 @@ def test_the_documented_controller_snippet_compiles_strictly(folder, tmp_path):
     proc = subprocess.run(["gcc", "-std=c99", "-Wall", "-Wextra", "-Werror", f"-I{folder}", "-c", str(src), "-o",
                            str(tmp_path / "s.o")], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
+
+
+def test_the_default_settings_are_the_projects_whoever_generated_the_folder(tmp_path):
+    """The run-time settings are not part of a build's key, so the folder of the project's
+    configuration is shared by callers with other bounds (the targets scenario's v_t_max = 0.3,
+    another slider): pscg_fom_default_settings must not hand out the first caller's (it did: the
+    documented C demo then pushed at v_t = 0.3 where the Python controller pushes at 0.1)."""
+    out = tmp_path / "c"
+    controller_codegen.generate(out, slider=SliderParams(c=0.05, mu_p=0.5), settings=MPCSettings(v_t_max=0.3, h=0.02))
+    header = (out / "pscg_fom_config.h").read_text()
+    d, s = MPCSettings(), SliderParams()
+    for name, v in (("H", d.h), ("V_T_MAX", d.v_t_max), ("V_N_MAX", d.v_n_max), ("P_Y_MAX", d.p_y_max)):
+        assert re.search(rf"#define PSCG_FOM_DEFAULT_{name} {re.escape(repr(v))}\n", header), name
+    assert "#define PSCG_FOM_DEFAULT_SLIDER {" + ", ".join(repr(float(v)) for v in s.vector()) + "}" in header

@@ -281,7 +281,7 @@ def test_python_api_messages_have_the_same_format():
 def test_bench_unknown_solver_lists_the_valid_ones():
     one_line_error(main_in_process("bench", "--solvers", "foo,osq"),
                    "unknown solvers 'foo', 'osq' (did you mean 'osqp'?)",
-                   "known solvers: osqp, osqp-adapt, osqp-tight, osqp-loose, osqp-raw, clarabel, c, miqp")
+                   "known solvers: osqp, osqp-adapt, osqp-tight, osqp-loose, osqp-raw, clarabel, c, hpipm-c, miqp")
 
 
 def test_bench_help_shows_the_defaults():

@@ -14,6 +14,20 @@ instance loads its own copy of the shared library: instances are independent.
 released during the tick); results are bit-identical to ``n_threads=1``.  ``close()``
 (also called by ``__del__`` and on leaving a ``with`` block) joins the workers.
 
+``CFOMController(..., qp_solver="hpipm")`` is the same tick with HPIPM's engine: each family's
+QP as a stage-wise OCP QP gathered straight from the linearisation (no sparse assembly),
+partially condensed to 5 blocks and solved by HPIPM's interior point in SPEED_ABS mode, cold
+started.  Its iteration and accuracy rule (``hpipm_codegen.DEFAULTS``): stop at
+complementarity mu <= 1e-9, iter_max 30, and a SUCCESS is a solution only when its point
+meets the dynamics and constraints to 1e-6 (1 + max |z_hat|) in the QP's units; anything else
+fails the family.  Measured on the bench's replayed ticks (line 200, targets 407) and a
+0.3 m circle against the Python FOM at OSQP eps 1e-9 + polish: every family's cost within
+1.2e-7 (relative; 1e-9 floor at costs ~0), the same winning family on every tick, u0 within
+2.3e-6 m/s; IPM iterations median 5, max 18.  Choices measured there: tol_comp 1e-8 breaks the
+1e-6 rule on 19.5 % of the line's QPs; partial condensing to 3..7 blocks is within ~10 % of 5
+blocks and about 25 % faster than none; HPIPM's warm start saves 1-2 iterations but with
+SPEED_ABS's complementarity-only exit it stops early (3.5e-6 on the circle), so it is off.
+
 ``blocked_miqp_controller(slider, settings)`` is the exact blocked MIQP as a C tick: every
 schedule of the MIQP's blocks (27 at [1, 1, N - 2]) as the family set.
 
@@ -44,10 +58,15 @@ OSQP_STATUS = {1: "solved", 2: "solved inaccurate", 3: "primal infeasible", 4: "
                8: "run time limit reached", 9: "problem non convex", 10: "interrupted", 11: "unsolved",
                -1: "bounds update rejected", -2: "matrix update rejected",
                -3: "primal infeasible (first step, not solved)"}
+# the HPIPM engine's (pscg_fom.h PSCG_FOM_STATUS_HPIPM_*): 1 is "solved" for both engines
+HPIPM_STATUS = {-11: "HPIPM: maximum iterations reached", -12: "HPIPM: minimum step length reached",
+                -13: "HPIPM: NaN in the solution", -14: "HPIPM: inconsistent equality constraints",
+                -15: "HPIPM: the point violates the constraints (residual check)"}
+STATUS = {**OSQP_STATUS, **HPIPM_STATUS}
 POLISH = {-1: "failed", 0: "not performed", 1: "success"}
 ERRORS = {-1: "NULL argument", -2: "non-finite input", -3: "invalid settings", -4: "linearisation failed",
           -5: "OSQP workspace reset failed", -6: "another controller owns the OSQP workspaces",
-          -7: "the worker threads could not be started"}
+          -7: "the worker threads could not be started", -8: "HPIPM's objects need more memory than generated in"}
 
 
 class _Settings(ctypes.Structure):
@@ -115,13 +134,20 @@ class CFOMController:
     weights, the families) are generated in: another configuration than the project's
     is built in its own folder (controller_codegen.default_dir).  polish_margin (generated
     in too): None polishes every solved family, as the Python runtime; a margin >= 0
-    only the families whose ADMM cost is within J_min (1 + margin) of the least one."""
+    only the families whose ADMM cost is within J_min (1 + margin) of the least one.
+
+    qp_solver: "osqp" (the default: OSQP code generation, as above) or "hpipm": each family's
+    QP solved by HPIPM's stage-wise interior point (partial condensing, cold start;
+    controller_codegen.hpipm_config(hpipm_options) is the iteration / accuracy rule, see
+    hpipm_codegen.DEFAULTS), the same tick, results and fallback otherwise; its statuses are
+    HPIPM_STATUS when a family fails, "solved" when it solves."""
 
     _lib = None
 
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
                  families: dict | None = None, build_dir: Path | None = None, n_threads: int = 1,
-                 polish_margin: float | None = None):
+                 polish_margin: float | None = None, qp_solver: str = "osqp", hpipm_options: dict | None = None):
+        self.qp_solver = controller_codegen.check_qp_solver(qp_solver)
         self.slider = slider or SliderParams()
         self.settings = settings or MPCSettings()
         self._closed = True
@@ -129,7 +155,8 @@ class CFOMController:
         if self.settings.p_y_max > 0.5 * self.slider.b:
             raise ValueError(f"mpc.p_y_max ({self.settings.p_y_max} m) lies beyond the face: it must be "
                              f"<= b/2 = {0.5 * self.slider.b} m")
-        self.folder = controller_codegen.ensure(self.slider, self.settings, families, build_dir, polish_margin)
+        self.folder = controller_codegen.ensure(self.slider, self.settings, families, build_dir, polish_margin,
+                                                self.qp_solver, hpipm_options)
         lib = self._lib = _load_private_copy(self.folder / controller_codegen.LIBRARY)
         N, nfam, nz = ctypes.c_int(), ctypes.c_int(), ctypes.c_int()
         lib.pscg_fom_dims(ctypes.byref(N), ctypes.byref(nfam), ctypes.byref(nz))
@@ -221,7 +248,7 @@ class CFOMController:
         return CControlResult(
             u=np.array(r.u[:]), family=fam, family_index=r.family,
             costs={k: float(r.cost[i]) for i, k in enumerate(names)},
-            statuses={k: OSQP_STATUS.get(r.status[i], str(r.status[i])) for i, k in enumerate(names)},
+            statuses={k: STATUS.get(r.status[i], str(r.status[i])) for i, k in enumerate(names)},
             iterations={k: int(r.iterations[i]) for i, k in enumerate(names)},
             polish={k: POLISH.get(r.polish[i], str(r.polish[i])) for i, k in enumerate(names)},
             fallback=FALLBACKS[r.fallback], failed=[k for i, k in enumerate(names) if r.status[i] != 1])

@@ -13,6 +13,13 @@
   ``pushslider_cg/embedded/csrc/``) and copies of ``generated/pscg.h``, ``pscg_model.{h,c}``;
 * a ``Makefile`` (``make`` builds ``libpscg_fom.so`` and ``pscg_fom_harness``).
 
+With ``qp_solver="hpipm"`` the folder holds HPIPM's engine instead of OSQP's: no ``osqp/``,
+the stage-wise gather tables of :mod:`~pushslider_cg.embedded.hpipm_codegen` in
+``pscg_fom_tables.c``, ``pscg_fom_hpipm.c`` and the BLASFEO / HPIPM headers in
+``hpipm_include/``; the library links the per-user ``libpscg_hpipm.so``
+(``hpipm_build.ensure()``, run path to its folder), in its own folder
+``controller-hpipm-<target>[-<hash>]/``.
+
 The output folder belongs in a build folder, never in the sources (OSQP's sources are
 third-party code): the default is ``<build dir>/controller/`` for the project's configuration
 and ``<build dir>/controller-<hash>/`` for another one (``default_dir``), where the build dir
@@ -55,8 +62,12 @@ from ..mpc.solvers.scaled import ScaledSolver
 CSRC = Path(__file__).resolve().parent / "csrc"
 HAND_WRITTEN = ("pscg_fom.h", "pscg_fom_internal.h", "pscg_fom.c", "pscg_fom_bench.h", "pscg_fom_bench.c",
                 "pscg_fom_harness.c")
+HPIPM_SOURCE = "pscg_fom_hpipm.c"  # the HPIPM engine's family solve (qp_solver = "hpipm" only)
+QP_SOLVERS = ("osqp", "hpipm")
+HPIPM_INCLUDE = "hpipm_include"  # BLASFEO's and HPIPM's headers, copied (only pscg_fom_hpipm.c includes them)
 MODEL_FILES = ("pscg.h", "pscg_model.h", "pscg_model.c")
 LIBRARY = "libpscg_fom.so"
+RUNTIME_DEFAULTS = MPCSettings()  # what pscg_fom_default_settings gives in every build (_config_header)
 STAMP_SHA = "library_sha256"  # build.stamp: the generation key and the library's sha256 as built
 HARNESS = "pscg_fom_harness"
 TERMS = 3  # terms per bound gather (qp.py: _Builder(z, 3))
@@ -81,12 +92,15 @@ class ControllerBuildError(RuntimeError):
 
 
 def default_dir(settings: MPCSettings | None = None, families: dict | None = None,
-                polish_margin: float | None = None) -> Path:
+                polish_margin: float | None = None, qp_solver: str = "osqp", hpipm_options: dict | None = None) -> Path:
     """<build dir>/controller/ for the project's configuration (MPCSettings() and the paper's
     families); another generation-time configuration (OSQP settings, N, weights,
     families) gets its own folder <build dir>/controller-<hash of the configuration>/, so
     that variants do not overwrite each other.  The build dir is native.build_dir(): the
     model's folder in the per-user cache ($PUSHSLIDER_CG_BUILD overrides its root)."""
+    qp_solver = check_qp_solver(qp_solver)
+    if qp_solver == "hpipm":
+        return _hpipm_dir(settings, families, polish_margin, hpipm_options)
     base = native.build_dir() / "controller"
     if settings is None and families is None and polish_margin is None:
         return base
@@ -99,6 +113,40 @@ def default_dir(settings: MPCSettings | None = None, families: dict | None = Non
     return base.parent / f"controller-{cid[:10]}"
 
 
+def check_qp_solver(qp_solver) -> str:
+    """"osqp" or "hpipm" (ValueError naming qp_solver otherwise)."""
+    if qp_solver not in QP_SOLVERS:
+        raise ValueError(f"qp_solver must be one of {', '.join(map(repr, QP_SOLVERS))}, got {qp_solver!r}")
+    return qp_solver
+
+
+def hpipm_config(hpipm_options: dict | None = None) -> dict:
+    """hpipm_codegen.DEFAULTS with the options given (unknown names refused)."""
+    from . import hpipm_codegen
+
+    opts = dict(hpipm_codegen.DEFAULTS)
+    bad = set(hpipm_options or {}) - set(opts)
+    if bad:
+        raise ValueError(f"hpipm_options: unknown {sorted(bad)}; known: {sorted(opts)}")
+    opts.update(hpipm_options or {})
+    return opts
+
+
+def _hpipm_dir(settings, families, polish_margin, hpipm_options) -> Path:
+    """<build dir>/controller-hpipm-<target>/ for the project's configuration, else with the
+    configuration's hash appended (the target in the name: a generic and a haswell build keep
+    apart)."""
+    from . import hpipm_build
+
+    settings = settings or MPCSettings()
+    fam = dict(families or paper_families(settings.N))
+    base = native.build_dir() / f"controller-hpipm-{hpipm_build.resolve_target()}"
+    cid = _config_id(settings, fam, polish_margin, hpipm_config(hpipm_options))
+    if cid == _config_id(MPCSettings(), dict(paper_families(MPCSettings().N)), None, hpipm_config()):
+        return base
+    return base.parent / f"{base.name}-{cid[:10]}"
+
+
 def check_polish_margin(polish_margin):
     """None (polish every family, as the Python runtime) or a finite margin >= 0."""
     if polish_margin is None:
@@ -109,11 +157,16 @@ def check_polish_margin(polish_margin):
     return m
 
 
-def _config_id(settings: MPCSettings, families: dict, polish_margin: float | None = None) -> str:
-    """A digest of the generation-time configuration (not of the sources or the model)."""
+def _config_id(settings: MPCSettings, families: dict, polish_margin: float | None = None,
+               hpipm: dict | None = None) -> str:
+    """A digest of the generation-time configuration (not of the sources or the model);
+    hpipm: the HPIPM engine's options (hpipm_config), None for OSQP's."""
     cfg = {"N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
            "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings),
            "families": {k: schedule_label(v) for k, v in families.items()}}
+    if hpipm is not None:  # the OSQP settings do not matter to the HPIPM engine, the units do
+        cfg.pop("osqp")
+        cfg["hpipm"] = hpipm
     if polish_margin is not None:  # absent by default: the folders of earlier builds keep their names
         cfg["polish_margin"] = polish_margin
     return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()
@@ -136,7 +189,8 @@ def _units(t, settings: MPCSettings):
     return t.units() if settings.osqp_scaling == "units" else None
 
 
-def generation_key(settings: MPCSettings, families: dict, polish_margin: float | None = None) -> dict:
+def generation_key(settings: MPCSettings, families: dict, polish_margin: float | None = None,
+                   qp_solver: str = "osqp", hpipm_options: dict | None = None) -> dict:
     """Everything the generated C depends on (the run-time settings excluded).
 
     Besides the settings and the sources, the key holds a digest of what the generator
@@ -148,6 +202,20 @@ def generation_key(settings: MPCSettings, families: dict, polish_margin: float |
     for name in HAND_WRITTEN:
         src.update((CSRC / name).read_bytes())
     src.update(Path(__file__).read_bytes())
+    if check_qp_solver(qp_solver) == "hpipm":
+        from . import hpipm_build, hpipm_codegen
+
+        src.update((CSRC / HPIPM_SOURCE).read_bytes())
+        src.update(Path(hpipm_codegen.__file__).read_bytes())
+        lib = hpipm_build.ensure()
+        return {
+            "qp_solver": "hpipm", "hpipm": hpipm_config(hpipm_options), "hpipm_target": lib["target"],
+            "hpipm_library_sha256": lib["library_sha256"],
+            "N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
+            "osqp_scaling": _units_key(settings), "families": {k: schedule_label(v) for k, v in families.items()},
+            "polish_margin": polish_margin, "model_sha256": native.manifest()["model_sha256"],
+            "sources_sha256": src.hexdigest(), "tables_sha256": _tables_digest(settings, families),
+        }
     return {
         "N": settings.N, "Q": list(settings.Q), "Q_N": list(settings.Q_N), "R": list(settings.R),
         "osqp": osqp_settings(settings), "osqp_scaling": _units_key(settings), "osqp_version": osqp.__version__,
@@ -369,20 +437,59 @@ def _array(ctype: str, name: str, values, per_line: int = 8) -> str:
     return f"static const {ctype} {name}[{n}] = {_fmt(values, kind, per_line)};\n"
 
 
-def _config_header(settings, slider, families, dims, osqp_set, key, polish_margin=None) -> str:
+def _config_header(settings, slider, families, dims, osqp_set, key, polish_margin=None, hpipm=None) -> str:
+    """hpipm: None (the OSQP engine) or the HPIPM engine's options (hpipm_config)."""
     N = settings.N
     batch = f"pscg_linearize_n{N}" in native.manifest()["functions"]
     lin = f"pscg_linearize_n{N}" if batch else "pscg_linearize"
     names = ", ".join(f"{k} = {schedule_label(v)}" for k, v in families.items())
     d = dims
+    if hpipm is None:
+        engine = [f" * OSQP {osqp.__version__}; model sha256 {key['model_sha256']}"]
+        fixed = [f" *   and the OSQP settings eps_abs = eps_rel = {osqp_set['eps_abs']:g}, max_iter = {osqp_set['max_iter']},",
+                 f" *   polishing = {int(osqp_set['polishing'])}, warm starting = {int(osqp_set['warm_starting'])}."]
+        sizes = [
+            "#define PSCG_FOM_HPIPM 0  /* the OSQP engine */",
+            f"#define PSCG_FOM_M_MAX {d['m_max']}",
+            f"#define PSCG_FOM_NNZA_MAX {d['nnza_max']}",
+            f"#define PSCG_FOM_KKT_MAX {d['nz'] + d['m_max']}",
+            f"#define PSCG_FOM_KKTNZ_MAX {d['kktnz_max']}",
+            f"#define PSCG_FOM_LNZ_MAX {d['lnz_max']}"]
+        solver = [
+            "#define PSCG_FOM_INT int  /* OSQPInt / QDLDL_int of the generated OSQP (checked in pscg_fom.c) */",
+            "#define PSCG_FOM_BOOL int /* QDLDL_bool */",
+            f"#define PSCG_FOM_INFTY {OSQP_INFTY!r}",
+            f"#define PSCG_FOM_OSQP_RHO {float(osqp_set.get('rho', 0.1))!r}",
+            f"#define PSCG_FOM_OSQP_EPS {float(osqp_set['eps_abs'])!r}",
+            f"#define PSCG_FOM_POLISHING {int(bool(osqp_set['polishing']))}",
+            "/* < 0: polish every solved family; >= 0: only those of cost <= J_min (1 + margin) */",
+            f"#define PSCG_FOM_POLISH_MARGIN {-1.0 if polish_margin is None else float(polish_margin)!r}"]
+    else:
+        engine = [f" * HPIPM 0.1.4 + BLASFEO ({key['hpipm_target']}); model sha256 {key['model_sha256']}"]
+        fixed = [f" *   and HPIPM's: partial condensing to {hpipm['n_blocks']} blocks (0: none), mode {hpipm['mode']} "
+                 "(0 SPEED_ABS),",
+                 f" *   iter_max = {hpipm['iter_max']}, tol_comp = {hpipm['tol_comp']:g}, residual check "
+                 f"{hpipm['tol_res']:g}, warm start {int(hpipm['warm_start'])}."]
+        sizes = [
+            "#define PSCG_FOM_HPIPM 1  /* the HPIPM engine (pscg_fom_hpipm.c) */",
+            f"#define PSCG_FOM_SD_MAX {d['sd_max']}    /* stage-data entries of the largest family */",
+            f"#define PSCG_FOM_HPIPM_MEM {d['hpipm_mem']}  /* bytes of HPIPM's objects per family (hpipm_codegen) */"]
+        solver = [
+            f"#define PSCG_FOM_HPIPM_BLOCKS {int(hpipm['n_blocks'] or 0)}  /* partial condensing (0: none) */",
+            f"#define PSCG_FOM_HPIPM_MODE {int(hpipm['mode'])}",
+            f"#define PSCG_FOM_HPIPM_ITER_MAX {int(hpipm['iter_max'])}",
+            f"#define PSCG_FOM_HPIPM_TOL_COMP {float(hpipm['tol_comp'])!r}",
+            f"#define PSCG_FOM_HPIPM_TOL_RES {float(hpipm['tol_res'])!r}  /* violation / (1 + max |z_hat|) */",
+            f"#define PSCG_FOM_HPIPM_WARM_START {int(hpipm['warm_start'])}  /* 1: from the last tick's solution */",
+            "#define PSCG_FOM_POLISHING 0",
+            "#define PSCG_FOM_POLISH_MARGIN -1.0"]
     lines = [
         "/* pscg_fom_config.h: generated by pushslider_cg.embedded.controller_codegen -- do not edit.",
-        f" * OSQP {osqp.__version__}; model sha256 {key['model_sha256']}",
+        *engine,
         f" * Families ({len(families)}): {names}",
         " * Fixed at generation: the horizon, the families, the cost weights",
         f" *   Q = {list(settings.Q)}, Q_N = {list(settings.Q_N)}, R = {list(settings.R)},",
-        f" *   and the OSQP settings eps_abs = eps_rel = {osqp_set['eps_abs']:g}, max_iter = {osqp_set['max_iter']},",
-        f" *   polishing = {int(osqp_set['polishing'])}, warm starting = {int(osqp_set['warm_starting'])}.",
+        *fixed,
         " * Run-time settings (pscg_fom_settings) default to the values below. */",
         "#ifndef PSCG_FOM_CONFIG_H",
         "#define PSCG_FOM_CONFIG_H",
@@ -391,11 +498,7 @@ def _config_header(settings, slider, families, dims, osqp_set, key, polish_margi
         f"#define PSCG_FOM_NZ {d['nz']}               /* QP variables: x_bar_1..N, u_bar_0..N-1 */",
         f"#define PSCG_FOM_NFAM {len(families)}",
         f"#define PSCG_FOM_TERMS {TERMS}",
-        f"#define PSCG_FOM_M_MAX {d['m_max']}",
-        f"#define PSCG_FOM_NNZA_MAX {d['nnza_max']}",
-        f"#define PSCG_FOM_KKT_MAX {d['nz'] + d['m_max']}",
-        f"#define PSCG_FOM_KKTNZ_MAX {d['kktnz_max']}",
-        f"#define PSCG_FOM_LNZ_MAX {d['lnz_max']}",
+        *sizes,
         "",
         "/* The data buffer (qp.py HorizonData, then the settings block of pscg_fom.c). */",
     ]
@@ -411,24 +514,21 @@ def _config_header(settings, slider, families, dims, osqp_set, key, polish_margi
         f"#define PSCG_FOM_LIN_SZ_RES {lin.upper()}_SZ_RES",
         f"#define PSCG_FOM_LIN_SZ_W {lin.upper()}_SZ_W",
         "",
-        "#define PSCG_FOM_INT int  /* OSQPInt / QDLDL_int of the generated OSQP (checked in pscg_fom.c) */",
-        "#define PSCG_FOM_BOOL int /* QDLDL_bool */",
-        f"#define PSCG_FOM_INFTY {OSQP_INFTY!r}",
-        f"#define PSCG_FOM_OSQP_RHO {float(osqp_set.get('rho', 0.1))!r}",
-        f"#define PSCG_FOM_OSQP_EPS {float(osqp_set['eps_abs'])!r}",
-        f"#define PSCG_FOM_POLISHING {int(bool(osqp_set['polishing']))}",
-        "/* < 0: polish every solved family; >= 0: only those of cost <= J_min (1 + margin) */",
-        f"#define PSCG_FOM_POLISH_MARGIN {-1.0 if polish_margin is None else float(polish_margin)!r}",
+        *solver,
         f"#define PSCG_FOM_FS_ROWS {qp.FIRST_STEP_ROWS}  /* first-step half-planes per family (qp.py) */",
         f"#define PSCG_FOM_FS_TOL {qp.FIRST_STEP_TOL!r}",
         "",
-        f"#define PSCG_FOM_DEFAULT_H {settings.h!r}",
-        f"#define PSCG_FOM_DEFAULT_V_N_MIN {settings.v_n_min!r}",
-        f"#define PSCG_FOM_DEFAULT_V_N_MAX {settings.v_n_max!r}",
-        f"#define PSCG_FOM_DEFAULT_V_T_MAX {settings.v_t_max!r}",
-        f"#define PSCG_FOM_DEFAULT_P_Y_MAX {settings.p_y_max!r}",
-        f"#define PSCG_FOM_DEFAULT_EPSILON {settings.epsilon!r}",
-        "#define PSCG_FOM_DEFAULT_SLIDER {" + ", ".join(repr(float(v)) for v in slider.vector()) + "}",
+        # the run-time defaults are the project's (MPCSettings(), SliderParams()), not the caller's: they
+        # are not in the generation key, so a folder generated first by a caller with other bounds
+        # (the targets scenario's v_t_max = 0.3) would hand those to every later pscg_fom_default_settings
+        "/* pscg_fom_default_settings: the project's run-time defaults, MPCSettings() and SliderParams() */",
+        f"#define PSCG_FOM_DEFAULT_H {RUNTIME_DEFAULTS.h!r}",
+        f"#define PSCG_FOM_DEFAULT_V_N_MIN {RUNTIME_DEFAULTS.v_n_min!r}",
+        f"#define PSCG_FOM_DEFAULT_V_N_MAX {RUNTIME_DEFAULTS.v_n_max!r}",
+        f"#define PSCG_FOM_DEFAULT_V_T_MAX {RUNTIME_DEFAULTS.v_t_max!r}",
+        f"#define PSCG_FOM_DEFAULT_P_Y_MAX {RUNTIME_DEFAULTS.p_y_max!r}",
+        f"#define PSCG_FOM_DEFAULT_EPSILON {RUNTIME_DEFAULTS.epsilon!r}",
+        "#define PSCG_FOM_DEFAULT_SLIDER {" + ", ".join(repr(float(v)) for v in SliderParams().vector()) + "}",
         "",
         "#endif /* PSCG_FOM_CONFIG_H */",
         "",
@@ -484,7 +584,56 @@ def _tables_source(families, tables, kkts, templates, key, settings) -> str:
     return "\n".join(out)
 
 
-def _makefile() -> str:
+def _hpipm_tables_source(families, stables, templates) -> str:
+    """pscg_fom_tables.c of the HPIPM engine: per family the stage dims and gathers
+    (hpipm_codegen.StageTables), and the units."""
+    out = [
+        "/* pscg_fom_tables.c: generated by pushslider_cg.embedded.controller_codegen -- do not edit.",
+        " * The stage-wise gathers of each family's QP for HPIPM (hpipm_codegen.py). */",
+        '#include "pscg_fom_internal.h"',
+        "",
+    ]
+    entries = []
+    for i, (name, sched) in enumerate(families.items()):
+        st, t, p = stables[name], templates[name], f"f{i}_"
+        fs = qp.first_step_table(t)
+        out.append(f"/* {name}: {schedule_label(sched)}; {st.n} stage-data entries */")
+        for k in ("nx", "nu", "nbx", "nbu", "ng"):
+            out.append(_array("int", p + k, st.dims[k], 18))
+        out.append(_array("int", p + "off", st.offsets.ravel(), 10))
+        out.append(_array("double", p + "c0", st.c0))
+        out.append(_array("double", p + "c", st.c.ravel(), 9))
+        out.append(_array("int", p + "i", st.idx.ravel(), 12))
+        out.append(_array("double", p + "s", st.s))
+        out.append(_array("double", p + "qdiag", st.qdiag.ravel()))
+        out.append(_array("double", p + "rdiag", st.rdiag.ravel()))
+        (g0, gc, gi), (b0, bc, bi) = st.fs_g, st.fs_b
+        out.append(_array("double", p + "fsg_c0", g0))
+        out.append(_array("double", p + "fsg_c", gc.ravel()))
+        out.append(_array("int", p + "fsg_i", gi.ravel(), 12))
+        out.append(_array("double", p + "fsb_c0", b0))
+        out.append(_array("double", p + "fsb_c", bc.ravel(), 9))
+        out.append(_array("int", p + "fsb_i", bi.ravel(), 12))
+        out.append(_array("double", p + "fs_sign", fs["sign"]))
+        out.append(_array("double", p + "fs_hcoef", fs["hcoef"].ravel()))
+        out.append(_array("double", p + "fs_hpad", fs["hpad"]))
+        entries.append(
+            f'  {{"{name}", "{schedule_label(sched)}", {st.n}, {p}nx, {p}nu, {p}nbx, {p}nbu, {p}ng, {p}off,\n'
+            f"   {p}c0, {p}c, {p}s, {p}i, {p}qdiag, {p}rdiag, {p}fsg_c0, {p}fsg_c, {p}fsb_c0, {p}fsb_c, {p}fsg_i, {p}fsb_i,\n"
+            f"   {p}fs_sign, {p}fs_hcoef, {p}fs_hpad}}")
+    out.append("const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM] = {\n" + ",\n".join(entries) + "\n};\n")
+    t0 = next(iter(templates.values()))
+    units = t0.units()
+    out.append("/* the solution in SI units: z = col_unit z_hat, cost = cost_unit cost_hat */")
+    out.append(_array("double", "pscg_fom_col_unit", units.col).replace("static const", "const"))
+    out.append(f"const double pscg_fom_cost_unit = {float(units.cost)!r};\n")
+    return "\n".join(out)
+
+
+def _makefile(hpipm: dict | None = None) -> str:
+    """hpipm: None (OSQP engine) or {"folder": the libpscg_hpipm.so folder} (HPIPM engine)."""
+    if hpipm is not None:
+        return _hpipm_makefile(hpipm["folder"])
     return f"""# Generated by pushslider_cg.embedded.controller_codegen: the C Family-of-Modes controller.
 #   make            libpscg_fom.so (the controller, for bindings) and pscg_fom_harness
 #   make CC=clang   any C99 compiler; -std=c99 -Wall -Wextra -Werror (and -pthread) always apply
@@ -520,20 +669,111 @@ clean:
 """
 
 
+def _hpipm_makefile(hpipm_folder) -> str:
+    link = f"-L{hpipm_folder} -lpscg_hpipm -Wl,-rpath,{hpipm_folder}"
+    return f"""# Generated by pushslider_cg.embedded.controller_codegen: the C Family-of-Modes controller, HPIPM engine.
+#   make            libpscg_fom.so (the controller, for bindings) and pscg_fom_harness
+#   make CC=clang   any C99 compiler; -std=c99 -Wall -Wextra -Werror (and -pthread) always apply
+# Links HPIPM + BLASFEO's per-user library {hpipm_folder}/libpscg_hpipm.so (run path to it);
+# their headers ({HPIPM_INCLUDE}/) are included as system headers (third-party code).
+CC ?= cc
+CFLAGS ?= {' '.join(OPT)} -g
+STRICT := {' '.join(STRICT)}
+INC := -I. -isystem {HPIPM_INCLUDE}
+HPIPM := {link}
+OWN_SRC := pscg_model.c pscg_fom.c {HPIPM_SOURCE} pscg_fom_tables.c pscg_fom_bench.c
+OBJ := $(patsubst %.c,obj/%.o,$(OWN_SRC))
+
+all: {LIBRARY} {HARNESS}
+
+obj/%.o: %.c pscg_fom_config.h | obj
+	$(CC) $(STRICT) $(CFLAGS) {' '.join(PTHREAD)} -fPIC -fvisibility=hidden -DPSCG_FOM_SHARED {EXPORT_MODEL} $(INC) -c $< -o $@
+
+obj:
+	mkdir -p obj
+
+{LIBRARY}: $(OBJ)
+	$(CC) -shared $(CFLAGS) {' '.join(PTHREAD)} $^ -o $@ $(HPIPM) -lm
+
+{HARNESS}: pscg_fom_harness.c $(OBJ)
+	$(CC) $(STRICT) $(CFLAGS) {' '.join(PTHREAD)} $(INC) $^ -o $@ $(HPIPM) -lm
+
+clean:
+	rm -rf obj {LIBRARY} {HARNESS}
+
+.PHONY: all clean
+"""
+
+
+def _copy_hpipm_headers(lib: dict, dest: Path) -> None:
+    """BLASFEO's and HPIPM's headers and the generated blasfeo_target.h, flat in dest."""
+    trusted_build.make_private_dirs(dest)
+    for inc in lib["include"]:
+        for h in sorted(Path(inc).glob("*.h")):
+            shutil.copy2(h, dest / h.name)
+
+
+def _generate_hpipm(tmp: Path, ctrl, settings, slider, families, key, hpipm: dict) -> tuple[dict, dict]:
+    """The HPIPM engine's tables, config header and headers into tmp; (dims, check record)."""
+    from . import hpipm_build, hpipm_codegen
+
+    lib = hpipm_build.ensure()
+    data = ctrl.data
+    zero = data.zero
+    tables, stables = {}, {}
+    for name, t in ctrl.templates.items():
+        tables[name] = tb = _Tables(t, data, settings)
+        stables[name] = hpipm_codegen.build(t, tb, zero, _units(t, settings))
+    # the stage data re-assembled into the OSQP-form QP equals the C gathers: on the setup
+    # buffer and on random ones (every entry of the buffer exercised)
+    rng, saved, worst = np.random.default_rng(1), data.buf.copy(), 0.0
+    try:
+        for trial in range(3):
+            if trial:
+                data.buf[:] = rng.uniform(-1, 1, data.buf.size)
+                data.buf[data.zero] = 0.0
+            cbuf = c_buffer(data, settings)
+            for name, t in ctrl.templates.items():
+                d = hpipm_codegen.check_against_template(stables[name], t, tables[name], cbuf)
+                scale = max(1.0, float(np.abs(cbuf).max()))
+                if not d <= 1e-14 * scale:
+                    raise ControllerBuildError(f"{name}: the HPIPM stage data differ from the QP by {d:g}")
+                worst = max(worst, d)
+    finally:
+        data.buf[:] = saved
+    mem = max(hpipm_codegen.memory_bytes(st.dims, hpipm["n_blocks"], hpipm["mode"], hpipm["iter_max"], lib["target"])
+              for st in stables.values())
+    dims = {"nz": ctrl.templates[next(iter(families))].nz, "sd_max": max(st.n for st in stables.values()),
+            "hpipm_mem": mem, "offset": dict(data.offset), "set_off": data.buf.size, "buf_n": data.buf.size + 6}
+    (tmp / "pscg_fom_config.h").write_text(_config_header(settings, slider, families, dims, None, key, None, hpipm))
+    (tmp / "pscg_fom_tables.c").write_text(_hpipm_tables_source(families, stables, ctrl.templates))
+    shutil.copy2(CSRC / HPIPM_SOURCE, tmp / HPIPM_SOURCE)
+    _copy_hpipm_headers(lib, tmp / HPIPM_INCLUDE)
+    (tmp / "Makefile").write_text(_makefile({"folder": lib["folder"]}))
+    return dims, {"max_abs_diff": worst, "hpipm_folder": str(lib["folder"])}
+
+
 # --------------------------------------------------------------------------- generate
 def generate(out_dir: Path | None = None, slider: SliderParams | None = None, settings: MPCSettings | None = None,
-             families: dict | None = None, polish_margin: float | None = None) -> dict:
+             families: dict | None = None, polish_margin: float | None = None, qp_solver: str = "osqp",
+             hpipm_options: dict | None = None) -> dict:
     """Write the controller's sources into out_dir (default default_dir(settings, families):
     <build dir>/controller/ for the project's configuration); returns
     the generation record (also written as controller.json).  polish_margin: None (default)
     polishes every solved family, as the Python runtime; a margin >= 0 polishes only the
-    families whose ADMM cost is <= J_min (1 + margin) (pscg_fom.c polish_near_best)."""
+    families whose ADMM cost is <= J_min (1 + margin) (pscg_fom.c polish_near_best).
+    qp_solver: "osqp" (OSQP code generation) or "hpipm" (HPIPM's stage-wise IPM with the
+    options hpipm_config(hpipm_options); no polish, so polish_margin must be None)."""
     slider, settings = slider or SliderParams(), settings or MPCSettings()
     polish_margin = check_polish_margin(polish_margin)
+    qp_solver = check_qp_solver(qp_solver)
+    hpipm = hpipm_config(hpipm_options) if qp_solver == "hpipm" else None
+    if hpipm is not None and polish_margin is not None:
+        raise ValueError("polish_margin applies to the OSQP engine only (HPIPM's interior point is not polished)")
     ctrl = FOMController(slider, settings, families)
     families = ctrl.families
-    out = Path(out_dir or default_dir(settings, dict(families), polish_margin))
-    key = generation_key(settings, families, polish_margin)
+    out = Path(out_dir or default_dir(settings, dict(families), polish_margin, qp_solver, hpipm_options))
+    key = generation_key(settings, families, polish_margin, qp_solver, hpipm_options)
     x0, Xs, Us = _nominal(settings)
     ctrl.prepare(x0, Xs, Us)
     rng = np.random.default_rng(0)
@@ -555,6 +795,11 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
     native.check_folder(out.parent)
     tmp = Path(tempfile.mkdtemp(prefix=".controller-", dir=out.parent))
     try:
+        if hpipm is not None:
+            dims, hcheck = _generate_hpipm(tmp, ctrl, settings, slider, families, key, hpipm)
+            check["hpipm_stage_max_abs_diff"] = hcheck["max_abs_diff"]
+            return _finish(tmp, out, key, families, check, dims, settings, slider,
+                           {"qp_solver": "hpipm", "hpipm_folder": hcheck["hpipm_folder"]})
         osqp_dir = tmp / "osqp"
         oset = osqp_settings(settings)
         kkts, dims = {}, {"nz": ctrl.templates[next(iter(families))].nz}
@@ -580,24 +825,30 @@ def generate(out_dir: Path | None = None, slider: SliderParams | None = None, se
         (tmp / "pscg_fom_config.h").write_text(_config_header(settings, slider, families, dims, oset, key,
                                                                        polish_margin))
         (tmp / "pscg_fom_tables.c").write_text(_tables_source(families, tables, kkts, ctrl.templates, key, settings))
-        for name in HAND_WRITTEN:
-            shutil.copy2(CSRC / name, tmp / name)
-        gen = native.generated_dir()
-        for name in MODEL_FILES:
-            shutil.copy2(gen / name, tmp / name)
         (tmp / "Makefile").write_text(_makefile())
-        record = {"key": key, "families": list(families), "gather_check": check, "dims": {k: v for k, v in dims.items() if k != "offset"},
-                  "runtime_defaults": {"h": settings.h, "v_n_min": settings.v_n_min, "v_n_max": settings.v_n_max,
-                                       "v_t_max": settings.v_t_max, "p_y_max": settings.p_y_max,
-                                       "epsilon": settings.epsilon, "slider": slider.vector().tolist()}}
-        (tmp / "controller.json").write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
-        if out.exists():
-            shutil.rmtree(out)
-        trusted_build.make_private_dirs(out.parent)
-        os.replace(tmp, out)
+        return _finish(tmp, out, key, families, check, dims, settings, slider, {"qp_solver": "osqp"})
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
+
+
+def _finish(tmp: Path, out: Path, key, families, check, dims, settings, slider, engine: dict) -> dict:
+    """The hand-written and model sources and controller.json into tmp, then tmp renamed to out."""
+    for name in HAND_WRITTEN:
+        shutil.copy2(CSRC / name, tmp / name)
+    gen = native.generated_dir()
+    for name in MODEL_FILES:
+        shutil.copy2(gen / name, tmp / name)
+    record = {"key": key, "families": list(families), "gather_check": check, **engine,
+              "dims": {k: v for k, v in dims.items() if k != "offset"},
+              "runtime_defaults": {"h": settings.h, "v_n_min": settings.v_n_min, "v_n_max": settings.v_n_max,
+                                   "v_t_max": settings.v_t_max, "p_y_max": settings.p_y_max,
+                                   "epsilon": settings.epsilon, "slider": slider.vector().tolist()}}
+    (tmp / "controller.json").write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
+    if out.exists():
+        shutil.rmtree(out)
+    trusted_build.make_private_dirs(out.parent)
+    os.replace(tmp, out)
     return record
 
 
@@ -623,14 +874,27 @@ def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = Tr
     cc = cc or native.find_compiler()
     objdir = out / "obj"
     trusted_build.make_private_dirs(objdir)
-    osqp_src = sorted((out / "osqp" / "src").glob("*.c")) + sorted((out / "osqp").glob("pscg_fom_f*_workspace.c"))
+    record = json.loads((out / "controller.json").read_text())
     own = [out / n for n in ("pscg_model.c", "pscg_fom.c", "pscg_fom_tables.c", "pscg_fom_bench.c")]
     cflags = [*OPT, *PTHREAD, "-fPIC", "-fvisibility=hidden", "-DPSCG_FOM_SHARED", EXPORT_MODEL]
+    if record.get("qp_solver", "osqp") == "hpipm":
+        # HPIPM's own library, checked (trusted folder, its bytes as built) before we link it
+        from . import hpipm_build
+
+        hlib = hpipm_build.ensure()
+        if str(hlib["folder"]) != record["hpipm_folder"]:
+            raise ControllerBuildError(f"{out} was generated for {record['hpipm_folder']}, not {hlib['folder']}")
+        osqp_src, includes = [], ["-I.", "-isystem", HPIPM_INCLUDE]
+        own.insert(2, out / HPIPM_SOURCE)
+        libs = [f"-L{hlib['folder']}", "-lpscg_hpipm", f"-Wl,-rpath,{hlib['folder']}", "-lm"]
+    else:
+        osqp_src = sorted((out / "osqp" / "src").glob("*.c")) + sorted((out / "osqp").glob("pscg_fom_f*_workspace.c"))
+        includes, libs = INCLUDES, ["-lm"]
 
     def compile_one(src: Path):
         flags = OSQP_RELAXED if src in osqp_src else STRICT
         obj = objdir / (src.stem + ".o")
-        cmd = [cc, *flags, *cflags, *INCLUDES, "-c", str(src), "-o", str(obj)]
+        cmd = [cc, *flags, *cflags, *includes, "-c", str(src), "-o", str(obj)]
         proc = subprocess.run(cmd, capture_output=True, text=True, cwd=out)
         if proc.returncode != 0:
             raise ControllerBuildError(f"compiling {src.name} failed ({' '.join(cmd)}):\n{proc.stderr}")
@@ -640,14 +904,14 @@ def build(out_dir: Path | None = None, cc: str | None = None, harness: bool = Tr
         objs = list(ex.map(compile_one, osqp_src + own))
     lib = out / LIBRARY
     tmp = out / (LIBRARY + ".tmp")
-    _run([cc, "-shared", *OPT, *PTHREAD, *map(str, objs), "-o", str(tmp), "-lm"], out)
+    _run([cc, "-shared", *OPT, *PTHREAD, *map(str, objs), "-o", str(tmp), *libs], out)
     lib_sha = trusted_build.file_sha256(tmp)  # the library as built: other bytes are rebuilt, not loaded
     os.replace(tmp, lib)
     paths = {"library": lib}
     if harness:
         exe = out / HARNESS
-        _run([cc, *STRICT, *OPT, "-g", *PTHREAD, *INCLUDES, "pscg_fom_harness.c", *map(str, objs), "-o", str(exe),
-              "-lm"], out)
+        _run([cc, *STRICT, *OPT, "-g", *PTHREAD, *includes, "pscg_fom_harness.c", *map(str, objs), "-o", str(exe),
+              *libs], out)
         paths["harness"] = exe
     (out / "build.stamp").write_text(json.dumps({**generation_key_of(out), STAMP_SHA: lib_sha}, sort_keys=True))
     return paths
@@ -663,12 +927,14 @@ def _run(cmd, cwd):
         raise ControllerBuildError(f"{' '.join(cmd)} failed:\n{proc.stderr}")
 
 
-def is_current(out: Path, settings: MPCSettings, families: dict, polish_margin: float | None = None) -> bool:
+def is_current(out: Path, settings: MPCSettings, families: dict, polish_margin: float | None = None,
+               qp_solver: str = "osqp", hpipm_options: dict | None = None) -> bool:
     stamp = out / "build.stamp"
     if not stamp.exists() or not (out / LIBRARY).exists() or not (out / HARNESS).exists():
         return False
     native.check_folder(out / LIBRARY)  # before reading anything from the folder
-    want = json.loads(json.dumps(generation_key(settings, families, polish_margin), sort_keys=True))
+    want = json.loads(json.dumps(generation_key(settings, families, polish_margin, qp_solver, hpipm_options),
+                                 sort_keys=True))
     have = json.loads(stamp.read_text())
     lib_sha = have.pop(STAMP_SHA, None)
     return have == want and lib_sha == trusted_build.file_sha256(out / LIBRARY)
@@ -683,21 +949,31 @@ def library_sha256(out: Path) -> str | None:
 
 
 def ensure(slider: SliderParams | None = None, settings: MPCSettings | None = None, families: dict | None = None,
-           out_dir: Path | None = None, polish_margin: float | None = None) -> Path:
+           out_dir: Path | None = None, polish_margin: float | None = None, qp_solver: str = "osqp",
+           hpipm_options: dict | None = None) -> Path:
     """The folder of a compiled controller for these generation-time settings (generated
-    and compiled when missing or out of date); by default default_dir(settings, families).
-    The run-time settings (h, bounds, epsilon, slider, n_threads) do not matter here."""
+    and compiled when missing or out of date); by default default_dir(settings, families,
+    polish_margin, qp_solver, hpipm_options).  The run-time settings (h, bounds, epsilon,
+    slider, n_threads) do not matter here.  qp_solver "hpipm" builds HPIPM's library first
+    (hpipm_build.ensure: once per user and CPU target)."""
     settings = settings or MPCSettings()
     fam = dict(families or paper_families(settings.N))
     polish_margin = check_polish_margin(polish_margin)
-    out = Path(out_dir or default_dir(settings, fam, polish_margin))
-    if not is_current(out, settings, fam, polish_margin):
+    qp_solver = check_qp_solver(qp_solver)
+    if qp_solver == "hpipm":
+        hpipm_config(hpipm_options)  # unknown options refused before anything is built
+        if polish_margin is not None:
+            raise ValueError("polish_margin applies to the OSQP engine only (HPIPM's interior point is not polished)")
+    opts = (polish_margin, qp_solver, hpipm_options)
+    out = Path(out_dir or default_dir(settings, fam, *opts))
+    if not is_current(out, settings, fam, *opts):
         # one build per folder at a time: another process building it is waited for
         with native.build_lock(out.parent, f".{out.name}.lock"):
-            if not is_current(out, settings, fam, polish_margin):
-                generate(out, slider, settings, fam, polish_margin)
+            if not is_current(out, settings, fam, *opts):
+                generate(out, slider, settings, fam, *opts)
                 build(out)
     return out
 
 
-__all__ = ["generate", "build", "ensure", "default_dir", "ControllerBuildError", "osqp_settings", "c_buffer"]
+__all__ = ["generate", "build", "ensure", "default_dir", "ControllerBuildError", "osqp_settings", "c_buffer",
+           "check_qp_solver", "hpipm_config", "QP_SOLVERS"]

@@ -106,8 +106,11 @@ class FOMController:
     horizon, weights, bounds and QP backend.  ``families`` (name -> mode schedule, default
     the paper's three: stick / slide up then stick / slide down then stick) and
     ``solver_factory`` (a zero-argument callable returning a ``solvers.QPSolver``) are
-    for experiments; ``model`` a loaded ``native.NativeModel`` (default: the compiled
-    model library, built from the generated C on first use).
+    for experiments; ``solver_for`` (a callable taking a family's QPTemplate and returning its
+    QPSolver) is for a backend that needs the QP's structure, e.g. HPIPM's
+    (``solvers.hpipm_backend.solver_for(embedded.hpipm_qp)``); ``model`` a loaded
+    ``native.NativeModel`` (default: the compiled model library, built from the generated C
+    on first use).
 
     ``control(x0, Xs, Us) -> ControlResult`` is one tick: x0 the measured state, shape (4,),
     [x m, y m, theta rad, p_y m] (world position and orientation of the slider, contact
@@ -123,7 +126,7 @@ class FOMController:
 
     def __init__(self, slider: SliderParams | None = None, settings: MPCSettings | None = None,
                  families: dict | None = None, solver_factory=None,
-                 model: native.NativeModel | None = None):
+                 model: native.NativeModel | None = None, solver_for=None):
         self.slider = slider or SliderParams()
         self.settings = settings or MPCSettings()
         N = self.settings.N
@@ -137,7 +140,11 @@ class FOMController:
         self.templates = {k: QPTemplate(s, self.settings, self.data) for k, s in self.families.items()}
         self._group = TemplateGroup(list(self.templates.values()))
         self._first_step = FirstStepCheck(list(self.templates.values()), self._group)
-        if solver_factory is None:
+        if solver_factory is not None and solver_for is not None:
+            raise ValueError("give solver_factory or solver_for, not both")
+        if solver_for is not None:
+            self.solvers = {k: solver_for(t) for k, t in self.templates.items()}
+        elif solver_factory is None:
             self.solvers = {k: family_solver(self.settings, t) for k, t in self.templates.items()}
         else:
             self.solvers = {k: solver_factory() for k in self.families}

@@ -323,6 +323,19 @@ class QPTemplate:
         self.P = cost_matrix(settings)
         self.q = np.zeros(self.nz)
 
+    def stage_layout(self) -> "StageLayout":
+        """Where each step's variables and rows sit in z and in the rows (StageLayout)."""
+        N, b = self.N, self.rows_bounds.start
+        steps = np.arange(N)
+        cone = np.array([(row, n) for row, n, _ in self.cone_rows], np.intp).reshape(-1, 2)
+        return StageLayout(
+            N=N, x_cols=ix(1) + NX * steps[:, None] + np.arange(NX),
+            u_cols=iu(N, 0) + NU * steps[:, None] + np.arange(NU),
+            dyn_rows=self.rows_dyn.start + NX * steps[:, None] + np.arange(NX),
+            cone_rows=cone[:, 0], cone_steps=cone[:, 1],
+            u_bound_rows=b + NU * steps[:, None] + np.arange(NU),
+            x_bound_rows=b + NU * N + steps, x_bound_steps=steps + 1, x_bound_components=np.full(N, 3))
+
     def update(self, data: HorizonData) -> None:
         """Recompute A's nonzeros and the bounds from the filled data buffer."""
         self._Aval.eval(data.buf, self.Ax)
@@ -347,6 +360,39 @@ class QPTemplate:
         Pdiag = self.P.diagonal() * col ** 2
         w = Pdiag[NX * N:].max() if Pdiag[NX * N:].max() > 0 else Pdiag.max()
         return QPUnits(row=row, col=col, cost=float(w) if w > 0 else 1.0)
+
+
+@dataclass(frozen=True)
+class StageLayout:
+    """A QPTemplate's QP seen stage by stage (what a Riccati-based solver such as HPIPM needs).
+
+    Steps n = 0..N-1; x_bar_n is a variable for n = 1..N only (x_bar_0 is measured: step 0's
+    dynamics rows have no x_bar_0 term, its value is in their right-hand side).  Arrays of indices:
+
+    * x_cols (N, NX): z's column of x_bar_{n+1}[k] at [n, k]; u_cols (N, NU): of u_bar_n[k];
+    * dyn_rows (N, NX): the equality row of step n for component k, with entries on
+      x_bar_{n+1}[k] alone among x_bar_{n+1} (a diagonal coefficient: 1, or a unit's factor
+      once scaled), on x_bar_n (n >= 1) and on u_bar_n;
+    * cone_rows (K,), cone_steps (K,): the motion-cone rows and their step n (entries on
+      x_bar_n, n >= 1, and u_bar_n; as many per step as its mode has: MODE_CONE_ROWS);
+    * u_bound_rows (N, NU): the row on u_bar_n[k] alone (the input bounds);
+    * x_bound_rows, x_bound_steps, x_bound_components (M,): the rows on x_bar_n[k] alone,
+      their n (1..N) and k (the contact bound: k = 3, p_y).
+
+    Every row of the QP is in exactly one of these groups, and P couples only the variables
+    of one stage (x_bar_n with x_bar_n and u_bar_n, u_bar_n with u_bar_n).
+    """
+
+    N: int
+    x_cols: np.ndarray
+    u_cols: np.ndarray
+    dyn_rows: np.ndarray
+    cone_rows: np.ndarray
+    cone_steps: np.ndarray
+    u_bound_rows: np.ndarray
+    x_bound_rows: np.ndarray
+    x_bound_steps: np.ndarray
+    x_bound_components: np.ndarray
 
 
 @dataclass(frozen=True)

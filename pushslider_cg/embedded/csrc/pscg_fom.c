@@ -18,6 +18,12 @@
  * result, polish scratch); with n_threads >= 2 the families are solved by the calling
  * thread and a pool of worker threads (section 5), started at init, woken per tick.
  *
+ * With the HPIPM engine (PSCG_FOM_HPIPM, generated with qp_solver = "hpipm") steps 2 and 3
+ * are pscg_fom_hpipm.c's instead: the gathers write HPIPM's stage arrays (A_k, B_k, b_k, C_k,
+ * D_k, ug_k and the box bounds) and the first step's numbers, and each family is solved by
+ * HPIPM's interior point after the same first-step check; steps 1 and 4, the threads and
+ * the fallback are shared, so both engines answer alike.
+ *
  * The settings h, bounds and p_y_max are not baked into the tables: the linearisation
  * blocks A, B, F are multiplied by h in the buffer (the tables carry -1 / +1 where
  * qp.py has -h / +h; the products are bit-identical), and the bounds sit in a settings
@@ -29,6 +35,7 @@
 #include <string.h>
 
 #include "pscg_fom_internal.h"
+#if !PSCG_FOM_HPIPM
 /* OSQP private headers: the workspace layout (scaled data, iterates, scaling) for the
  * polish, and QDLDL for its factorisation.  Same OSQP version as the workspaces. */
 #include "algebra_impl.h"
@@ -39,6 +46,7 @@
 typedef char pscg_fom_check_int[(sizeof(QDLDL_int) == sizeof(PSCG_FOM_INT)) ? 1 : -1];
 typedef char pscg_fom_check_bool[(sizeof(QDLDL_bool) == sizeof(PSCG_FOM_BOOL)) ? 1 : -1];
 typedef char pscg_fom_check_float[(sizeof(OSQPFloat) == sizeof(double)) ? 1 : -1];
+#endif
 
 #define N PSCG_FOM_N
 #define NZ PSCG_FOM_NZ
@@ -200,6 +208,9 @@ static int fill(pscg_fom *c, const double *x0, const double *Xs, const double *U
 }
 
 /* ---------------------------------------------------------------- 2. the gathers */
+#if PSCG_FOM_HPIPM
+static void gather(pscg_fom *c, int f) { pscg_fom_hpipm_gather(c->buf, &c->fam[f], &pscg_fom_families[f]); }
+#else
 static double clip_inf(double v) {
   return v < -PSCG_FOM_INFTY ? -PSCG_FOM_INFTY : (v > PSCG_FOM_INFTY ? PSCG_FOM_INFTY : v);
 }
@@ -231,7 +242,9 @@ static void gather(pscg_fom *c, int f) {
     fw->u[j] = clip_inf((up + F->u_c0[j]) * F->r[j]);
   }
 }
+#endif
 
+#if !PSCG_FOM_HPIPM
 /* ---------------------------------------------------------------- 3b. the polish */
 /* y = M x for an OSQP CSC matrix (upper triangle when sym) */
 static void csc_mv(const OSQPCscMatrix *M, int sym, const double *x, double *y, int ny) {
@@ -393,27 +406,23 @@ static int polish(pscg_fom_family_work *c, const pscg_fom_family *F, OSQPSolver 
   return PSCG_FOM_POLISH_SUCCESS;
 }
 
+#endif
+
 /* ---------------------------------------------------------------- 3a. the first step */
 /* qp.py FirstStepCheck / polygons_nonempty for family f: can the constraints on u_bar_0
- * alone hold?  The gathered values are taken back to SI units first (divided by their
- * unit scaling) so that the tolerance means the same as in Python: m/s along the unit
- * normal of each half-plane.  The polygon is bounded (the input box); it is non-empty
- * iff the intersection of some pair of its edges lies in every half-plane. */
-static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_work *fw) {
+ * alone hold?  Row k: g[2k] v0 + g[2k+1] v1 <= h[k], in SI units (so that the tolerance
+ * means the same as in Python: m/s along the unit normal of each half-plane).  The polygon
+ * is bounded (the input box); it is non-empty iff the intersection of some pair of its
+ * edges lies in every half-plane. */
+static int polygon_nonempty(const double *g, const double *hk) {
   double L[PSCG_FOM_FS_ROWS][3];
-  int k, c, i, j;
+  int k, i, j;
   for (k = 0; k < PSCG_FOM_FS_ROWS; ++k) {
-    double g[2], h = F->fs_hpad[k], norm;
-    for (c = 0; c < 2; ++c) {
-      int p = F->fs_gpos[2 * k + c], b = F->fs_hidx[2 * k + c];
-      g[c] = p < 0 ? 0.0 : F->fs_sign[k] * (fw->Ax[p] / F->a_s[p]);
-      if (b >= 0) h += F->fs_hcoef[2 * k + c] * (b < F->m ? fw->l[b] / F->r[b] : fw->u[b - F->m] / F->r[b - F->m]);
-    }
-    norm = sqrt(g[0] * g[0] + g[1] * g[1]);
+    double norm = sqrt(g[2 * k] * g[2 * k] + g[2 * k + 1] * g[2 * k + 1]);
     if (!(norm > 0)) norm = 1.0;
-    L[k][0] = g[0] / norm;
-    L[k][1] = g[1] / norm;
-    L[k][2] = -h / norm;
+    L[k][0] = g[2 * k] / norm;
+    L[k][1] = g[2 * k + 1] / norm;
+    L[k][2] = -hk[k] / norm;
   }
   for (i = 0; i < PSCG_FOM_FS_ROWS; ++i)
     for (j = i + 1; j < PSCG_FOM_FS_ROWS; ++j) {
@@ -430,7 +439,56 @@ static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_w
   return 0;
 }
 
+#if PSCG_FOM_HPIPM
+/* The half-planes from the first step's own gathers (pscg_fom_hpipm_gather: SI values). */
+static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_work *fw) {
+  double g[2 * PSCG_FOM_FS_ROWS], h[PSCG_FOM_FS_ROWS];
+  int k, c;
+  for (k = 0; k < PSCG_FOM_FS_ROWS; ++k) {
+    h[k] = F->fs_hpad[k];
+    for (c = 0; c < 2; ++c) {
+      g[2 * k + c] = F->fs_sign[k] * fw->fs_g[2 * k + c];
+      h[k] += F->fs_hcoef[2 * k + c] * fw->fs_b[2 * k + c];
+    }
+  }
+  return polygon_nonempty(g, h);
+}
+#else
+/* The half-planes from the OSQP gathers, taken back to SI units (divided by their unit
+ * scaling). */
+static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_work *fw) {
+  double g[2 * PSCG_FOM_FS_ROWS], h[PSCG_FOM_FS_ROWS];
+  int k, c;
+  for (k = 0; k < PSCG_FOM_FS_ROWS; ++k) {
+    h[k] = F->fs_hpad[k];
+    for (c = 0; c < 2; ++c) {
+      int p = F->fs_gpos[2 * k + c], b = F->fs_hidx[2 * k + c];
+      g[2 * k + c] = p < 0 ? 0.0 : F->fs_sign[k] * (fw->Ax[p] / F->a_s[p]);
+      if (b >= 0) h[k] += F->fs_hcoef[2 * k + c] * (b < F->m ? fw->l[b] / F->r[b] : fw->u[b - F->m] / F->r[b - F->m]);
+    }
+  }
+  return polygon_nonempty(g, h);
+}
+#endif
+
 /* ---------------------------------------------------------------- 3. one family */
+#if PSCG_FOM_HPIPM
+/* First step, then HPIPM (pscg_fom_hpipm.c); writes only c->fam[f] (families may run in
+ * different threads at once). */
+static void solve_family(pscg_fom *c, int f) {
+  const pscg_fom_family *F = &pscg_fom_families[f];
+  pscg_fom_family_work *fw = &c->fam[f];
+  fw->solved = 0;
+  fw->cost = NAN;
+  fw->iterations = 0;
+  fw->polish = PSCG_FOM_POLISH_NOT_PERFORMED;
+  if (!first_step_feasible(F, fw)) { /* infeasible as a whole: not solved (fom.py) */
+    fw->status = PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE;
+    return;
+  }
+  pscg_fom_hpipm_solve(fw, F);
+}
+#else
 /* The solver's (possibly polished) solution and cost in SI units (ScaledSolver.solve). */
 static void take_solution(pscg_fom_family_work *fw, const OSQPSolver *s) {
   int j;
@@ -489,6 +547,7 @@ static void polish_near_best(pscg_fom *c) {
     take_solution(fw, pscg_fom_families[f].solver);
   }
 }
+#endif
 
 /* ---------------------------------------------------------------- 5. the worker pool */
 /* One pool per copy of this code (as the OSQP workspaces): n_threads - 1 workers, started
@@ -620,12 +679,18 @@ int pscg_fom_init(pscg_fom *c, const pscg_fom_settings *s) {
   if (pool.active && pool.nworkers != nworkers) pool_stop(); /* idle: no tick runs */
   memset(c, 0, sizeof *c);
   c->settings = *s;
+#if PSCG_FOM_HPIPM
+  /* HPIPM's objects in each family's memory (created afresh: no state survives init) */
+  for (f = 0; f < PSCG_FOM_NFAM; ++f)
+    if (pscg_fom_hpipm_setup(&c->fam[f], &pscg_fom_families[f]) != 0) return PSCG_FOM_EHPIPM;
+#else
   /* As after osqp_setup: iterates at zero, rho at its initial value (re-factorises). */
   for (f = 0; f < PSCG_FOM_NFAM; ++f) {
     OSQPSolver *sv = pscg_fom_families[f].solver;
     osqp_cold_start(sv);
     if (osqp_update_rho(sv, PSCG_FOM_OSQP_RHO) != 0) return PSCG_FOM_EOSQP;
   }
+#endif
   if (nworkers > 0 && !pool.active && pool_start(nworkers) != 0) {
     pscg_fom_owner = NULL; /* the workspaces were reset: no struct may tick them */
     return PSCG_FOM_ETHREAD;
@@ -666,7 +731,9 @@ int pscg_fom_tick(pscg_fom *c, const double *x0, const double *Xs, const double 
   c->ticks++;
   for (f = 0; f < PSCG_FOM_NFAM; ++f) gather(c, f);
   solve_all(c);
+#if !PSCG_FOM_HPIPM
   if (PSCG_FOM_POLISHING && PSCG_FOM_POLISH_MARGIN >= 0) polish_near_best(c);
+#endif
   for (f = 0; f < PSCG_FOM_NFAM; ++f) { /* in family order, whichever thread solved it */
     const pscg_fom_family_work *fw = &c->fam[f];
     r->cost[f] = fw->cost;

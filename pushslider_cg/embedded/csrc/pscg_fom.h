@@ -33,6 +33,16 @@
  * allocated per tick; pscg_fom_free() joins the workers (call it when done, e.g. before
  * exit; the pool persists across pscg_fom_init() calls with the same n_threads).
  *
+ * The HPIPM engine (a controller generated with qp_solver = "hpipm": PSCG_FOM_HPIPM is 1 in
+ * pscg_fom_config.h): the same tick, API and results' meaning, but each family's QP is
+ * HPIPM's stage-wise OCP QP (pscg_fom_hpipm.c), its stage data gathered straight from the
+ * buffer, partially condensed to PSCG_FOM_HPIPM_BLOCKS stages and solved by HPIPM's
+ * interior-point method (no polish: iterations[f] counts IPM iterations, polish[f] is
+ * PSCG_FOM_POLISH_NOT_PERFORMED).  Only a SUCCESS whose point passes the residual check is
+ * a solution; any other outcome marks the family failed (PSCG_FOM_STATUS_HPIPM_*).  HPIPM's
+ * memory lives in the pscg_fom struct too (carved at init); the library links HPIPM's
+ * (libpscg_hpipm.so, found through its run path).
+ *
  * Units: positions m, angles rad, velocities m/s, h s.
  */
 #ifndef PSCG_FOM_H
@@ -62,6 +72,7 @@ extern "C" {
 #define PSCG_FOM_EOSQP (-5)     /* OSQP could not reset a workspace (init) */
 #define PSCG_FOM_EOWNER (-6)    /* another pscg_fom struct owns the OSQP workspaces */
 #define PSCG_FOM_ETHREAD (-7)   /* the worker threads could not be started (init) */
+#define PSCG_FOM_EHPIPM (-8)    /* HPIPM's objects need more memory than generated in (init) */
 
 /* pscg_fom_result.fallback */
 #define PSCG_FOM_FALLBACK_NONE 0
@@ -72,6 +83,13 @@ extern "C" {
 #define PSCG_FOM_STATUS_BOUNDS_REJECTED (-1)        /* osqp_update_data_vec refused l, u */
 #define PSCG_FOM_STATUS_MATRIX_REJECTED (-2)        /* osqp_update_data_mat refused A */
 #define PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE (-3)  /* u_bar_0 cannot meet its constraints: not solved */
+/* With the HPIPM engine (PSCG_FOM_HPIPM): 1 solved (HPIPM's SUCCESS, the point checked), else */
+#define PSCG_FOM_STATUS_HPIPM_MAX_ITER (-11)   /* iteration limit reached: not a solution */
+#define PSCG_FOM_STATUS_HPIPM_MIN_STEP (-12)   /* minimum step length reached */
+#define PSCG_FOM_STATUS_HPIPM_NAN_SOL (-13)    /* NaN in the solution */
+#define PSCG_FOM_STATUS_HPIPM_INCONS_EQ (-14)  /* inconsistent equality constraints */
+#define PSCG_FOM_STATUS_HPIPM_RESIDUAL (-15)   /* SUCCESS by complementarity, but the point violates
+                                                * the QP's constraints (SPEED_ABS): not a solution */
 
 /* pscg_fom_result.polish[f] */
 #define PSCG_FOM_POLISH_FAILED (-1)      /* the ADMM solution is kept (as OSQP does) */
@@ -106,6 +124,24 @@ typedef struct {
   int polish[PSCG_FOM_NFAM];              /* PSCG_FOM_POLISH_* */
 } pscg_fom_result;
 
+#if PSCG_FOM_HPIPM
+/* One family's QP as HPIPM's stage data, its result and HPIPM's objects (dim, qp, sol, the
+ * partial condensing's, the IPM's arg and workspace), carved from `mem` at init (their
+ * sizes are HPIPM's *_memsize, checked at init against the size generated in): written
+ * only by the thread solving that family during a tick.  Treat the members as private. */
+typedef struct {
+  double sd[PSCG_FOM_SD_MAX];                    /* the stage data gathered (A_k, B_k, b_k, ...) */
+  double fs_g[2 * PSCG_FOM_FS_ROWS], fs_b[2 * PSCG_FOM_FS_ROWS]; /* the first step's numbers, SI */
+  double zhat[PSCG_FOM_NZ];                      /* the solution in characteristic units */
+  double z[PSCG_FOM_NZ];                         /* the solution */
+  double cost;
+  int solved, status, iterations, polish;
+  int thread;                                    /* who solved it: 0 the caller, 1.. a worker */
+  void *dim, *qp, *sol, *dim2, *qp2, *sol2, *pc_arg, *pc_ws, *arg, *ws; /* in mem */
+  int *block;                                    /* stages per condensed block, in mem */
+  double mem[PSCG_FOM_HPIPM_MEM / sizeof(double) + 1];
+} pscg_fom_family_work;
+#else
 /* One family's QP data, result and polish scratch: written only by the thread solving
  * that family during a tick.  Treat the members as private. */
 typedef struct {
@@ -126,6 +162,7 @@ typedef struct {
   double perm_tmp[PSCG_FOM_KKT_MAX];
   double xs[PSCG_FOM_NZ], zs[PSCG_FOM_M_MAX], ys[PSCG_FOM_M_MAX], vn[PSCG_FOM_NZ], vm[PSCG_FOM_M_MAX];
 } pscg_fom_family_work;
+#endif
 
 /* The controller's memory.  Treat the members as private. */
 typedef struct {
@@ -140,7 +177,8 @@ typedef struct {
   pscg_fom_family_work fam[PSCG_FOM_NFAM];       /* per family: one thread writes each */
 } pscg_fom;
 
-/* The settings the controller was generated with. */
+/* The project's run-time defaults (Python's MPCSettings() and SliderParams()), the same in
+ * every build: h, the bounds, p_y_max, epsilon, the slider; set your own before init. */
 PSCG_FOM_API void pscg_fom_default_settings(pscg_fom_settings *s);
 
 /* Validate s (NULL: the defaults), reset the OSQP workspaces (cold start, initial rho)

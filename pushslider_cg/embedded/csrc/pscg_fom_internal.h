@@ -3,8 +3,50 @@
 #ifndef PSCG_FOM_INTERNAL_H
 #define PSCG_FOM_INTERNAL_H
 
-#include "osqp.h"
 #include "pscg_fom.h"
+
+#if PSCG_FOM_HPIPM
+/* The HPIPM engine: one family's stage-wise QP (pushslider_cg/embedded/hpipm_codegen.py).
+ * Entry j of the stage data: sd[j] = (c0[j] + sum_k c[T j + k] buf[i[T j + k]]) * s[j], T
+ * terms; stage k's field q (PSCG_FOM_SD_*) starts at sd + off[PSCG_FOM_SD_FIELDS k + q]. */
+#define PSCG_FOM_SD_A 0
+#define PSCG_FOM_SD_B 1
+#define PSCG_FOM_SD_BV 2
+#define PSCG_FOM_SD_C 3
+#define PSCG_FOM_SD_D 4
+#define PSCG_FOM_SD_UG 5
+#define PSCG_FOM_SD_LBU 6
+#define PSCG_FOM_SD_UBU 7
+#define PSCG_FOM_SD_LBX 8
+#define PSCG_FOM_SD_UBX 9
+#define PSCG_FOM_SD_FIELDS 10
+
+typedef struct {
+  const char *name;     /* family name, e.g. "M1" */
+  const char *schedule; /* run-length label of its mode schedule */
+  int nsd;              /* stage-data entries */
+  const int *nx, *nu, *nbx, *nbu, *ng; /* per stage 0..N */
+  const int *off;       /* (N+1) x PSCG_FOM_SD_FIELDS */
+  const double *c0, *c, *s;
+  const int *i;
+  const double *qdiag;  /* Q_k's diagonal, k = 1..N (4 each) */
+  const double *rdiag;  /* R_k's diagonal, k = 0..N-1 (2 each) */
+  /* The first step's half-planes (qp.py first_step_table) in SI: g = sign * (coefficients,
+   * fs_g: 1-term gathers), h = hpad + sum hcoef * (bounds, fs_b: T-term gathers). */
+  const double *fsg_c0, *fsg_c, *fsb_c0, *fsb_c;
+  const int *fsg_i, *fsb_i;
+  const double *fs_sign, *fs_hcoef, *fs_hpad;
+} pscg_fom_family;
+
+/* pscg_fom_hpipm.c: carve and create family f's HPIPM objects in fw->mem and set the data
+ * that never changes (cost, bound indices, masks); 0, or -1 when mem is too small. */
+int pscg_fom_hpipm_setup(pscg_fom_family_work *fw, const pscg_fom_family *F);
+/* The stage data and the first step's numbers from the buffer. */
+void pscg_fom_hpipm_gather(const double *buf, pscg_fom_family_work *fw, const pscg_fom_family *F);
+/* Solve fw's QP: sets status, iterations and, on success only, solved = 1, cost and z. */
+void pscg_fom_hpipm_solve(pscg_fom_family_work *fw, const pscg_fom_family *F);
+#else
+#include "osqp.h"
 
 /* Entry j of a gather: c0[j] + sum_k c[T j + k] * buf[idx[T j + k]], T terms, summed in
  * the order of pushslider_cg/qp.py (_Affine.eval). */
@@ -36,6 +78,7 @@ typedef struct {
 } pscg_fom_family;
 
 #define PSCG_FOM_SRC_A 1000000
+#endif
 
 extern const pscg_fom_family pscg_fom_families[PSCG_FOM_NFAM];
 /* The QPs are solved in characteristic units (pushslider_cg/qp.py QPUnits): the solution
