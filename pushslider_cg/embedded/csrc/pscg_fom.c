@@ -472,21 +472,27 @@ static int first_step_feasible(const pscg_fom_family *F, const pscg_fom_family_w
 #endif
 
 /* ---------------------------------------------------------------- 3. one family */
+/* Family f's result reset; 0 when its first step is infeasible (then it is infeasible as a
+ * whole and not solved: fom.py), 1 when the engine should solve it.  Both engines start so. */
+static int start_family(pscg_fom_family_work *fw, const pscg_fom_family *F) {
+  fw->solved = 0;
+  fw->cost = NAN;
+  fw->iterations = 0;
+  fw->polish = PSCG_FOM_POLISH_NOT_PERFORMED;
+  if (!first_step_feasible(F, fw)) {
+    fw->status = PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE;
+    return 0;
+  }
+  return 1;
+}
+
 #if PSCG_FOM_HPIPM
 /* First step, then HPIPM (pscg_fom_hpipm.c); writes only c->fam[f] (families may run in
  * different threads at once). */
 static void solve_family(pscg_fom *c, int f) {
   const pscg_fom_family *F = &pscg_fom_families[f];
   pscg_fom_family_work *fw = &c->fam[f];
-  fw->solved = 0;
-  fw->cost = NAN;
-  fw->iterations = 0;
-  fw->polish = PSCG_FOM_POLISH_NOT_PERFORMED;
-  if (!first_step_feasible(F, fw)) { /* infeasible as a whole: not solved (fom.py) */
-    fw->status = PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE;
-    return;
-  }
-  pscg_fom_hpipm_solve(fw, F);
+  if (start_family(fw, F)) pscg_fom_hpipm_solve(fw, F);
 }
 #else
 /* The solver's (possibly polished) solution and cost in SI units (ScaledSolver.solve). */
@@ -503,14 +509,7 @@ static void solve_family(pscg_fom *c, int f) {
   const pscg_fom_family *F = &pscg_fom_families[f];
   pscg_fom_family_work *fw = &c->fam[f];
   OSQPSolver *s = F->solver;
-  fw->solved = 0;
-  fw->cost = NAN;
-  fw->iterations = 0;
-  fw->polish = PSCG_FOM_POLISH_NOT_PERFORMED;
-  if (!first_step_feasible(F, fw)) { /* infeasible as a whole: not solved (fom.py) */
-    fw->status = PSCG_FOM_STATUS_FIRST_STEP_INFEASIBLE;
-    return;
-  }
+  if (!start_family(fw, F)) return;
   if (osqp_update_data_vec(s, NULL, fw->l, fw->u) != 0) {
     fw->status = PSCG_FOM_STATUS_BOUNDS_REJECTED;
     return;
