@@ -62,14 +62,15 @@ def contact_functions(slider):
     return ca.Function("J", [p], [J]), ca.Function("cone", [p], [gamma_t, gamma_b])
 
 
-def rows(slider, X, P, U, S, h: float, flow_sx):
+def rows(slider, X, P, U, S, h: float, flow_sx, gaps):
     """The optimisation's dynamics and cone rows for states X (3, K+1), offsets P (1, K+1),
     inputs U = [v_n; w] (2, K) and slips S = [s_up; s_down] (2, K): (g, lbg, ubg, penalty,
-    pusher v_t (1, K)).  ``flow_sx(X, V, h)``: the exact flow of constant body twists."""
+    pusher v_t (1, K)).  ``flow_sx(X, V, h)``: the exact flow of constant body twists;
+    ``gaps``: ``cone_gaps(slider, P, U)``, shared with ``edge_rows`` (the cone built once)."""
     import casadi as ca
 
     K = U.shape[1]
-    up_gap, down_gap, _ = _cone_gaps(slider, P, U)
+    up_gap, down_gap, _ = gaps
     J, _ = contact_functions(slider)
     pm = 0.5 * (P[:, :-1] + P[:, 1:])  # the period's mid offset
     Jk = J.map(K)(pm)  # (3, 2K): period k's J in columns 2k, 2k+1
@@ -88,7 +89,7 @@ def rows(slider, X, P, U, S, h: float, flow_sx):
     return g, lbg, ubg, penalty, v_t
 
 
-def _cone_gaps(slider, P, U):
+def cone_gaps(slider, P, U):
     """w's distances below the cone's upper and above its lower edge (v_n times the slopes'
     gaps, >= 0 inside), at each period's mid offset, and the cone's width there (all (1, K))."""
     K = U.shape[1]
@@ -97,15 +98,16 @@ def _cone_gaps(slider, P, U):
     return gt * U[0, :] - U[1, :], U[1, :] - gb * U[0, :], (gt - gb) * U[0, :]
 
 
-def edge_rows(slider, P, U, E, turn_fraction: float):
+def edge_rows(gaps, E, turn_fraction: float):
     """Soft margin from the cone's edges: E = [e_up; e_down] (2, K) >= 0 the intrusions of w into
     the band (1 - k) / 2 of the cone's width below its upper and above its lower edge (k =
     turn_fraction; at p_y = 0 the band of the centred nominal's k, (1 - k) gamma v_n).  Returns
-    (g, lbg, ubg, penalty): the rows gap - band + e >= 0 and EDGE_WEIGHT * sum(e^2) (mm/s)."""
+    (g, lbg, ubg, penalty): the rows gap - band + e >= 0 and EDGE_WEIGHT * sum(e^2) (mm/s).
+    ``gaps``: ``cone_gaps``."""
     import casadi as ca
 
-    K = U.shape[1]
-    up_gap, down_gap, width = _cone_gaps(slider, P, U)
+    up_gap, down_gap, width = gaps
+    K = up_gap.shape[1]
     band = 0.5 * (1.0 - turn_fraction) * width
     g = [ca.vec(up_gap - band + E[0, :]), ca.vec(down_gap - band + E[1, :])]
     return g, [np.zeros(K), np.zeros(K)], [np.full(K, np.inf)] * 2, EDGE_WEIGHT * ca.sumsqr(E / 1e-3)

@@ -345,8 +345,9 @@ def feasible_plan(ref: Reference, slider, mpc, turn_fraction: float = 0.8, x0=No
         S = ca.SX.sym("S", 2, K)
         E = ca.SX.sym("E", 2, K)  # intrusions into the cone's edge bands
         edge_on = ca.SX.sym("edge_on")  # 0 in the first solve, 1 in the second
-        g, lbg, ubg, penalty, v_t = free_contact.rows(slider, X, P, U, S, h, _flow_sx)
-        ge, lbge, ubge, edge_penalty = free_contact.edge_rows(slider, P, U, E, turn_fraction)
+        gaps = free_contact.cone_gaps(slider, P, U)
+        g, lbg, ubg, penalty, v_t = free_contact.rows(slider, X, P, U, S, h, _flow_sx, gaps)
+        ge, lbge, ubge, edge_penalty = free_contact.edge_rows(gaps, E, turn_fraction)
         J += penalty + edge_on * edge_penalty
         g.append(ca.vec(v_t))  # the pusher's own v_t within its bound
         lbg.append(np.full(K, -mpc.v_t_max))
